@@ -1,0 +1,55 @@
+// Injury-criteria summary (summary.json as hsm writes it): every criterion's value or its
+// "not computed: ..." status with all its other keys, the loads peaks and the limits table.
+// Tolerant by design: unknown keys are shown, not dropped.
+import { esc } from './plots.js';
+
+const show = (v) => {
+  if (v === null || v === undefined) return '';
+  if (typeof v === 'number') return Number.isInteger(v) ? String(v) : String(+v.toPrecision(6));
+  if (Array.isArray(v)) return v.map(show).join(', ');
+  if (typeof v === 'object') return Object.entries(v).map(([k, x]) => `${k}: ${show(x)}`).join('; ');
+  return String(v);
+};
+
+export function renderCriteria(container, summary) {
+  if (!summary) { container.innerHTML = '<p class="muted">No criteria summary in this report.</p>'; return; }
+  const parts = [];
+  const meta = ['source', 'map', 'partial', 'start_time', 'end_time', 'samples'].filter((k) => k in summary);
+  if (meta.length) parts.push(`<p class="criteria-meta">${meta.map((k) => `<b>${esc(k)}</b>: ${esc(show(summary[k]))}`).join(' · ')}</p>`);
+
+  const crit = summary.criteria || {};
+  const rows = Object.entries(crit).map(([name, c]) => {
+    c = c && typeof c === 'object' ? c : { value: c };
+    const computed = c.value !== undefined && c.value !== null;
+    const status = c.status ?? (computed ? 'computed' : '');
+    const rest = Object.entries(c).filter(([k]) => !['value', 'unit', 'time', 'status'].includes(k));
+    return `<tr class="${computed ? 'computed' : 'not-computed'}"><th>${esc(name)}</th>
+      <td class="num">${computed ? esc(show(c.value)) : '—'}</td><td>${esc(c.unit ?? '')}</td>
+      <td class="num">${c.time !== undefined ? esc(show(c.time)) : ''}</td><td>${esc(status)}</td>
+      <td class="details">${rest.map(([k, v]) => `<span><b>${esc(k)}</b>: ${esc(show(v))}</span>`).join('<br>')}</td></tr>`;
+  });
+  parts.push(`<table class="criteria"><thead><tr><th>Criterion</th><th>Value</th><th>Unit</th><th>Time (s)</th><th>Status</th><th>Details</th></tr></thead>
+    <tbody>${rows.join('') || '<tr><td colspan="6">none</td></tr>'}</tbody></table>`);
+
+  const loads = summary.loads || {};
+  const loadRows = [];
+  for (const [el, qs] of Object.entries(loads))
+    for (const [q, v] of Object.entries(qs || {})) {
+      const o = v && typeof v === 'object' ? v : { value: v };
+      const extra = Object.entries(o).filter(([k]) => k !== 'value' && k !== 'time');
+      loadRows.push(`<tr><th>${esc(el)}</th><td>${esc(q)}</td><td class="num">${esc(show(o.value))}</td><td class="num">${esc(show(o.time))}</td><td>${esc(show(Object.fromEntries(extra)))}</td></tr>`);
+    }
+  if (loadRows.length)
+    parts.push(`<h3>Peak loads</h3><table class="criteria"><thead><tr><th>Element</th><th>Quantity</th><th>Peak</th><th>Time (s)</th><th>Other</th></tr></thead><tbody>${loadRows.join('')}</tbody></table>`);
+
+  const lim = summary.limits;
+  if (lim && typeof lim === 'object') {
+    const list = Array.isArray(lim.limits) ? lim.limits : [];
+    const cols = [...new Set(list.flatMap((r) => Object.keys(r || {})))];
+    parts.push(`<h3>Limits</h3><p>${lim.checked ? 'Checked' : 'Not checked'}; ${esc(show(lim.crossed ?? 0))} crossed.</p>`);
+    if (list.length)
+      parts.push(`<table class="criteria"><thead><tr>${cols.map((c) => `<th>${esc(c)}</th>`).join('')}</tr></thead><tbody>${
+        list.map((r) => `<tr>${cols.map((c) => `<td>${esc(show(r[c]))}</td>`).join('')}</tr>`).join('')}</tbody></table>`);
+  }
+  container.innerHTML = parts.join('\n');
+}
