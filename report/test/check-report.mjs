@@ -43,8 +43,10 @@ const csv = readCsv(csvPath);
 const fileUrl = pathToFileURL(reportPath).href;
 const browser = await chromium.launch({
   executablePath: exe, headless: true,
-  // Software WebGL: no GPU in CI. --no-sandbox because CI runs as root.
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--disable-dev-shm-usage'],
+  // Software WebGL: no GPU in CI. --no-sandbox because CI runs as root. The network flags keep
+  // Chromium's own background connections (updates, sync, QUIC) from being tried on a closed network.
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--disable-dev-shm-usage',
+         '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic', '--no-first-run'],
 });
 let exitCode = 1;
 try {
@@ -121,7 +123,7 @@ try {
   else console.log('NOTE no animation frame time matches a results.csv row with position channels: 3D positions not compared to the CSV');
 
   // A plot of the chosen channel shows exactly that channel's results.csv values.
-  let chan = opt('--channel');
+  let chan = opt('--channel'), plotted = 0;
   if (!chan) {
     const posChans = info.channels.filter((c) => c.kind === 'body' && /\.position\.[xyz]$/.test(c.name) && csv.has(c.name));
     const varying = posChans.find((c) => { const v = csv.col(c.name); return Math.max(...v) > Math.min(...v); });
@@ -130,6 +132,7 @@ try {
   if (check(chan && csv.has(chan) && info.channels.some((c) => c.name === chan), `channel to plot is in the report and in results.csv`, `channel "${chan}"`)) {
     const s = await page.evaluate((c) => { const i = window.hsmReport.addPlot([c]); return window.hsmReport.plotSeries(i); }, chan);
     const want = csv.col(chan), got = s.series[chan] || [];
+    plotted = got.length;
     if (!info.decimated) {
       check(got.length === want.length && s.time.length === csvT.length, `plot of ${chan} has results.csv's ${want.length} rows`, `plot has ${got.length} values, ${s.time.length} times`);
       const badT = s.time.findIndex((t, i) => !(Math.abs(t - csvT[i]) <= 1e-11 * Math.max(1, Math.abs(csvT[i]))));
@@ -158,8 +161,8 @@ try {
   const svg = plotSvg.bytes.toString('utf8');
   const poly = /<polyline points="([^"]*)" fill="none" stroke="#1f77b4"/.exec(svg);
   const nPts = poly ? poly[1].trim().split(/\s+/).length : 0;
-  check(svg.startsWith('<svg') && svg.trim().endsWith('</svg>') && nPts === csv.col(chan || 'time').length,
-    `plot SVG export holds the plotted channel's ${csv.col(chan || 'time').length} points`, `${plotSvg.name}: ${nPts} points in the polyline`);
+  check(svg.startsWith('<svg') && svg.trim().endsWith('</svg>') && nPts === plotted && plotted > 0,
+    `plot SVG export holds the plotted channel's ${plotted} points`, `${plotSvg.name}: ${nPts} points in the polyline`);
   const framePng = await grab('#btn-frame-png');
   const fs = pngSize(framePng.bytes);
   check(fs && fs[0] === s0.w && fs[1] === s0.h, '3D frame PNG export downloads the canvas as a PNG', `${framePng.name}: ${fs ? fs.join('x') : 'not a PNG'}, canvas ${s0.w}x${s0.h}`);

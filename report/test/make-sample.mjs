@@ -1,17 +1,21 @@
 // Writes a synthetic run directory that follows the report data contract (report/README.md) exactly:
 // RUN_DIR/results.csv and RUN_DIR/report.html (the template with the data JSON filled in, escaped the
 // way hsm's C++ side escapes it). Motion in closed form, so the check can compare what the page shows.
-//   node report/test/make-sample.mjs RUN_DIR [--template FILE] [--partial]
+//   node report/test/make-sample.mjs RUN_DIR [--template FILE] [--partial] [--decimate POINTS]
+// --decimate: the page's series keep at most POINTS rows, min/max per bucket (results.csv keeps all rows).
 import { mkdirSync, writeFileSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { buildTemplate, PLACEHOLDER } from '../build.mjs';
 
 const args = process.argv.slice(2);
-const runDir = args.find((a) => !a.startsWith('--') && args[args.indexOf(a) - 1] !== '--template');
+const runDir = args.find((a, i) => !a.startsWith('--') && !['--template', '--decimate'].includes(args[i - 1]));
 if (!runDir) { console.error('usage: node report/test/make-sample.mjs RUN_DIR [--template FILE] [--partial]'); process.exit(2); }
 const tIdx = args.indexOf('--template');
 const template = tIdx >= 0 ? readFileSync(args[tIdx + 1], 'utf8') : await buildTemplate();
 const partial = args.includes('--partial');
+const dIdx = args.indexOf('--decimate');
+const maxPoints = dIdx >= 0 ? Number(args[dIdx + 1]) : 0;
+if (dIdx >= 0 && !(maxPoints >= 2)) { console.error('make-sample: error: --decimate needs a number of points >= 2'); process.exit(2); }
 
 const g = 9.80665, dt = 0.001, rows = partial ? 181 : 301, every = 3;
 const T = (rows - 1) * dt;
@@ -80,6 +84,24 @@ mkdirSync(runDir, { recursive: true });
 writeFileSync(join(runDir, 'results.csv'), [channels.map((c) => c[0]).join(','),
   ...rowTimes.map((_, r) => channels.map((_, k) => String(round12(table[k][r]))).join(','))].join('\n') + '\n');
 
+// Min/max decimation: rows in buckets; each bucket gives two rows, at its first and last times, holding
+// per channel its minimum and maximum in the order they occur (so every peak survives).
+function decimate(times, cols, maxPts) {
+  const n = times.length, k = Math.ceil(n / Math.floor(maxPts / 2));
+  const t = [], out = cols.map(() => []);
+  for (let b = 0; b < n; b += k) {
+    const e = Math.min(n, b + k) - 1;
+    t.push(times[b]); if (e > b) t.push(times[e]);
+    cols.forEach((c, j) => {
+      let lo = b, hi = b;
+      for (let i = b; i <= e; i++) { if (c[i] < c[lo]) lo = i; if (c[i] > c[hi]) hi = i; }
+      if (e > b) out[j].push(c[Math.min(lo, hi)], c[Math.max(lo, hi)]); else out[j].push(c[b]);
+    });
+  }
+  return { t, out };
+}
+const dec = maxPoints ? decimate(rowTimes, table, maxPoints) : { t: rowTimes, out: table };
+
 const poses = {};
 for (const [name, X] of Object.entries(sources)) poses[name] = f32(frameTimes.flatMap((t) => { const x = X(t); return [...x.p, ...x.q]; }));
 const forces = {};
@@ -107,7 +129,7 @@ const data = {
     time: f64(frameTimes), poses, forces,
   },
   channels: channels.map(([name, unit, description, kind, element]) => ({ name, unit, description, kind, element })),
-  series: { time: f64(rowTimes), values: table.map(f32), rows, decimated: false },
+  series: { time: f64(dec.t), values: dec.out.map(f32), rows: dec.t.length, decimated: !!maxPoints },
   corridors: [{ channel: 'Upper.position.z', label: 'synthetic corridor, mean ± 0.02 m', source: 'make-sample.mjs (closed form)',
     time: f64(corrT), mean: f32(corrMean), lower: f32(corrMean.map((v) => v - 0.02)), upper: f32(corrMean.map((v) => v + 0.02)) }],
   criteria: {
@@ -127,4 +149,4 @@ const data = {
 // As the C++ side: "<" escaped so no text in the JSON can close the <script> element.
 const json = JSON.stringify(data).replace(/</g, '\\u003c');
 writeFileSync(join(runDir, 'report.html'), template.replace(PLACEHOLDER, () => json));
-console.log(`sample run: ${join(runDir, 'results.csv')} (${rows} rows), ${join(runDir, 'report.html')} (${frameTimes.length} frames)`);
+console.log(`sample run: ${join(runDir, 'results.csv')} (${rows} rows), ${join(runDir, 'report.html')} (${frameTimes.length} frames, ${dec.t.length} plotted rows)`);
