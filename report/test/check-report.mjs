@@ -147,6 +147,36 @@ try {
     }
   }
 
+  // Playing advances the animation by wall time x speed; pausing holds it.
+  const played = await page.evaluate(async () => {
+    const h = window.hsmReport;
+    h.setFrame(0);
+    const speed = +document.getElementById('speed').value;
+    h.play();
+    const t0 = performance.now();
+    await new Promise((r) => setTimeout(r, 1200));
+    h.pause();
+    const wall = (performance.now() - t0) / 1000;
+    const f1 = h.frameIndex(), t1 = h.time();
+    await new Promise((r) => setTimeout(r, 300));
+    return { speed, wall, f1, t1, f2: h.frameIndex(), end: h.data.scene.time[h.frameCount - 1] };
+  });
+  // The shown frame is the latest at or before sim time = wall x speed (ended early only at the last frame).
+  const simT = Math.min(played.wall * played.speed, played.end);
+  check(played.f1 > 0 && played.t1 <= simT + 1e-9 && (played.t1 > 0.5 * simT || played.f1 === last), 'play() advances the animation at its speed',
+    `after ${played.wall.toFixed(2)} s at ${played.speed}x: frame ${played.f1}, t = ${played.t1} s (sim time ${simT.toFixed(4)} s)`);
+  check(played.f2 === played.f1, 'pause() holds the frame', `frame ${played.f1} then ${played.f2}`);
+
+  // The channel tree: shift+click on a channel opens it in a new plot.
+  if (chan) {
+    const before = await page.locator('.plot-panel').count();
+    await page.evaluate((c) => { const l = document.querySelector(`.tree-leaf[data-name="${CSS.escape(c)}"]`); for (let e = l; e; e = e.parentElement) if (e.tagName === 'DETAILS') e.open = true; }, chan);
+    await page.locator(`.tree-leaf[data-name="${chan.replace(/"/g, '\\"')}"] .leaf-name`).click({ modifiers: ['Shift'] });
+    const after = await page.locator('.plot-panel').count();
+    const chips = await page.locator('.plot-panel:last-of-type .chip').allTextContents();
+    check(after === before + 1 && chips.length === 1 && chips[0].startsWith(chan), 'shift+click on a tree channel opens it in a new plot', `plots ${before} -> ${after}, chips ${JSON.stringify(chips)}`);
+  }
+
   // Exports: the last plot's PNG and SVG buttons and the 3D frame button each download a file.
   const grab = async (selector) => {
     const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), page.click(selector)]);
