@@ -26,6 +26,23 @@ find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 
+# The report page (docs/report.md): bundled from report/ by Node.js once its npm packages
+# are installed (setup.sh runs `npm ci` there); hsm fills the data in at generation time.
+set(HSM_REPORT_TEMPLATE ${CMAKE_BINARY_DIR}/report/report-template.html)
+find_program(HSM_NODE node)
+if(HSM_NODE AND EXISTS ${CMAKE_SOURCE_DIR}/report/node_modules)
+  file(GLOB_RECURSE HSM_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/report/src/*)
+  add_custom_command(OUTPUT ${HSM_REPORT_TEMPLATE}
+    COMMAND ${HSM_NODE} ${CMAKE_SOURCE_DIR}/report/build.mjs ${HSM_REPORT_TEMPLATE}
+    DEPENDS ${HSM_REPORT_SOURCES} ${CMAKE_SOURCE_DIR}/report/build.mjs ${CMAKE_SOURCE_DIR}/report/package-lock.json
+    COMMENT "Bundling the report page template (three.js, uPlot, the viewer)")
+  add_custom_target(hsm_report_template ALL DEPENDS ${HSM_REPORT_TEMPLATE})
+  set(HSM_HAVE_REPORT_TEMPLATE ON)
+else()
+  message(WARNING "Node.js or report/node_modules is missing (run setup.sh): 'hsm report' will have no page template")
+  set(HSM_HAVE_REPORT_TEMPLATE OFF)
+endif()
+
 add_subdirectory(plugin)
 if(HSM_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -45,6 +62,9 @@ install(TARGETS hsm hsm_cli EXPORT hsmTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY plugin/include/hsm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hsm/models)
+if(HSM_HAVE_REPORT_TEMPLATE)
+  install(FILES ${HSM_REPORT_TEMPLATE} DESTINATION ${CMAKE_INSTALL_DATADIR}/hsm)
+endif()
 install(EXPORT hsmTargets NAMESPACE hsm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hsm)
 configure_package_config_file(cmake/hsmConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/hsmConfig.cmake

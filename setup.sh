@@ -13,6 +13,13 @@ BUILD_DIR="${BUILD_DIR:-build}"
 # CLI11) and the tools. make is named explicitly: cmake only recommends it.
 packages=(libsimbody-dev libeigen3-dev libtinyxml2-dev libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
           cmake make g++)
+# The run report (docs/report.md): Node.js and npm bundle its page from report/ (three.js, uPlot, from
+# the npm registry); the test suite opens reports in headless Chromium. A Node.js that did not come
+# from Debian (NodeSource's package bundles npm) is used as it is: asking apt for npm would fight it.
+packages+=(chromium)
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -33,6 +40,13 @@ if ((${#missing[@]})); then
   "${sudo[@]}" apt-get install -y "${packages[@]}"
 else
   echo "setup.sh: all Debian packages already installed"
+fi
+
+# The report page's npm packages, exactly as report/package-lock.json pins them (skipped when
+# they were installed from this very lock file).
+if ! cmp -s report/package-lock.json report/node_modules/.hsm-installed-lock.json 2>/dev/null; then
+  echo "setup.sh: installing the report page's npm packages (report/package-lock.json)"
+  (cd report && npm ci --no-audit --no-fund && cp package-lock.json node_modules/.hsm-installed-lock.json)
 fi
 
 # Release = -O2/-O3; the top-level CMakeLists strips -DNDEBUG (Debian's

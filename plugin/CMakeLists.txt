@@ -21,6 +21,11 @@ add_library(hsm
   src/output/LoadCell.cpp
   src/output/Recorder.cpp
   src/output/CsvWriter.cpp
+  src/output/SceneRecorder.cpp
+  src/output/RunDescription.cpp
+  src/output/Base64.cpp
+  src/output/SeriesDecimation.cpp
+  src/output/HtmlReport.cpp
   src/sim/Simulation.cpp
   src/sim/LimitMonitor.cpp
   src/sim/Log.cpp
@@ -46,8 +51,11 @@ target_link_libraries(hsm PUBLIC SimTKsimbody SimTKmath SimTKcommon PRIVATE tiny
 target_compile_options(hsm PUBLIC -UNDEBUG)
 target_compile_options(hsm PRIVATE -Wall -Wextra)
 set_target_properties(hsm PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_source_files_properties(src/output/HtmlReport.cpp PROPERTIES
+  COMPILE_DEFINITIONS "HSM_REPORT_TEMPLATE_BUILD_PATH=\"${HSM_REPORT_TEMPLATE}\"")
 
-add_executable(hsm_cli cli/hsm.cpp cli/Progress.cpp cli/CriteriaCommand.cpp cli/ImportCommand.cpp)
+add_executable(hsm_cli cli/hsm.cpp cli/Progress.cpp cli/CriteriaCommand.cpp cli/ImportCommand.cpp cli/ReportCommand.cpp
+  cli/LiveView.cpp)
 target_link_libraries(hsm_cli PRIVATE hsm CLI11::CLI11)
 target_compile_options(hsm_cli PRIVATE -Wall -Wextra)
 set_target_properties(hsm_cli PROPERTIES OUTPUT_NAME hsm)

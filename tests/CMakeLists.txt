@@ -42,3 +42,27 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME hcsm_model_files_are_generated
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/models/tools/build_hcsm.py --check)
 endif()
+
+# The report page (report/, docs/report.md#tests): its pure pieces under Node's test runner; a
+# synthetic report written to the data contract; and reports of real hsm runs, each opened in
+# headless Chromium by report/test/check-report.mjs (its screenshot stays in report-artifacts/).
+find_program(HSM_CHROMIUM chromium)
+if(HSM_HAVE_REPORT_TEMPLATE)
+  add_test(NAME report_page_unit COMMAND ${HSM_NODE} --test ${PROJECT_SOURCE_DIR}/report/test/unit.test.mjs)
+  if(HSM_CHROMIUM)
+    set(art ${CMAKE_CURRENT_BINARY_DIR}/report-artifacts)
+    set(check "${HSM_NODE} ${PROJECT_SOURCE_DIR}/report/test/check-report.mjs")
+    set(sample "${HSM_NODE} ${PROJECT_SOURCE_DIR}/report/test/make-sample.mjs")
+    foreach(variant "sample;" "sample_partial;--partial" "sample_decimated;--decimate 300")
+      list(GET variant 0 name)
+      list(GET variant 1 opts)
+      add_test(NAME report_page_${name}
+               COMMAND sh -c "rm -rf ${art}/${name} && ${sample} ${art}/${name} ${opts} --template ${HSM_REPORT_TEMPLATE} && ${check} ${art}/${name}")
+    endforeach()
+    add_test(NAME report_page_spring_pair_run
+             COMMAND sh -c "rm -rf ${art}/spring_pair && $<TARGET_FILE:hsm_cli> run ${PROJECT_SOURCE_DIR}/examples/scenarios/spring_pair_drop.xml -o ${art}/spring_pair --report -q && ${check} ${art}/spring_pair")
+    add_test(NAME report_page_hcsm_nbdl_run
+             COMMAND sh -c "rm -rf ${art}/nbdl && $<TARGET_FILE:hsm_cli> run ${PROJECT_SOURCE_DIR}/examples/scenarios/nbdl-frontal-15g.xml -o ${art}/nbdl --report -q && ${check} ${art}/nbdl --channel Head.orientation.pitch")
+    set_tests_properties(report_page_hcsm_nbdl_run PROPERTIES TIMEOUT 300)
+  endif()
+endif()

@@ -29,5 +29,15 @@
   <simulation end="0.299" print_interval="0.0005" initial_state="../../models/hcsm-hill-settled.xml">
     <settle max_time="6"/>
     <gravity g="1"/>
+    <!-- the volunteers' mean +- 1 SD, drawn over these channels in the run report (hsm run --report) -->
+    <corridor element="Head" quantity="acceleration.x" file="nbdl/corridor_head_ax.csv" label="NBDL volunteers, mean &#177; 1 SD (7 runs)"
+              source="Ewing &amp; Thomas 1972, NAMRL Monograph 21; NHTSA Biomechanics Test Database"/>
+    <corridor element="Head" quantity="acceleration.z" file="nbdl/corridor_head_az.csv" label="NBDL volunteers, mean &#177; 1 SD (7 runs)"
+              source="Ewing &amp; Thomas 1972, NAMRL Monograph 21; NHTSA Biomechanics Test Database"/>
+    <corridor element="Head" quantity="angular_acceleration.y" file="nbdl/corridor_head_alpha.csv" label="NBDL volunteers, mean &#177; 1 SD (7 runs)"
+              source="Ewing &amp; Thomas 1972, NAMRL Monograph 21; NHTSA Biomechanics Test Database"/>
+    <corridor element="Head" quantity="orientation.pitch" file="nbdl/corridor_head_pitch.csv" baseline="start"
+              label="NBDL volunteers, mean &#177; 1 SD (7 runs), change from the start"
+              source="Ewing &amp; Thomas 1972, NAMRL Monograph 21; NHTSA Biomechanics Test Database"/>
   </simulation>
 </hsm>

@@ -2,7 +2,9 @@
 
 #include "CriteriaCommand.h"
 #include "ImportCommand.h"
+#include "LiveView.h"
 #include "Progress.h"
+#include "ReportCommand.h"
 
 #include <hsm/hsm.h>
 
@@ -37,6 +39,11 @@ struct RunOptions {
     double printInterval = 0;  ///< s; > 0 overrides <simulation print_interval>
     std::string traceFile;     ///< step-by-step print of the first and last bodies
     std::string criteriaMap;   ///< column map for summary.json (default: our channel names)
+    int animationFrames = 500; ///< at most this many rows sampled into scene.json
+    bool report = false;       ///< write report.html at the end
+    std::string reportTemplate;
+    bool visualize = false;    ///< show the run in Simbody's Visualizer
+    double slowMotion = 10;    ///< wall s per simulated s in the Visualizer
     bool quiet = false;
 };
 
@@ -69,7 +76,8 @@ int runCommand(const std::string& simFile, std::string outDir, const RunOptions&
         return kIoError;
     }
     // Results of an earlier run in the same folder must not pass for this run's.
-    for (const char* f : {"results.csv", "results.partial.csv", "channels.csv", "summary.json"}) fs::remove(fs::path(outDir) / f, ec);
+    for (const char* f : {"results.csv", "results.partial.csv", "channels.csv", "summary.json", "scene.json", "run.json", "report.html"})
+        fs::remove(fs::path(outDir) / f, ec);
     std::ofstream logFile(fs::path(outDir) / "log.txt");
     hsm::Log log(logFile);
     log.status("hsm " HSM_VERSION_STRING " reading '" + simFile + "'.");
@@ -117,6 +125,37 @@ int runCommand(const std::string& simFile, std::string outDir, const RunOptions&
         return kInputError;
     }
     hsm::Simulation& sim = *simPtr;
+    // What could stop the report or the live view is checked before anything is simulated.
+    std::string reportTemplate;
+    if (opt.report && (reportTemplate = hsm::cli::findReportTemplate(opt.reportTemplate)).empty()) {
+        log.error("No report page template; nothing was simulated.");
+        return kInputError;
+    }
+    std::unique_ptr<hsm::cli::LiveView> live;
+    if (opt.visualize) {
+        std::string why = hsm::cli::liveViewUnavailableReason();
+        if (why.empty()) {
+            try {
+                live = std::make_unique<hsm::cli::LiveView>(sim.system(), sim.model(), opt.slowMotion);
+            } catch (const std::exception& e) {
+                why = e.what();
+            }
+        }
+        if (!live) {
+            std::cerr << "hsm: error: " << why << "\n";
+            log.error(why + "; nothing was simulated.");
+            return kInputError;
+        }
+        log.status("Showing the run in Simbody's Visualizer, " + hsm::formatNumber(opt.slowMotion) + " times slower than real time.");
+    }
+    const long lastRow = static_cast<long>(
+        std::floor((sc.simulation.end - sc.simulation.start) / sc.simulation.print_interval * (1 + 1e-12)));
+    hsm::SceneRecorder scene(sc, sim.model(), hsm::SceneRecorder::strideFor(lastRow + 1, opt.animationFrames), lastRow);
+    long rowIndex = 0;
+    sim.setRowObserver([&](const SimTK::State& s) {
+        scene.record(sim.system(), s, rowIndex++);
+        if (live) live->show(s);
+    });
     if (!sc.simulation.initial_state.empty())
         log.status("Starting from the settled state in '" + sc.simulation.initial_state + "'.");
     std::ofstream trace;
@@ -184,6 +223,15 @@ int runCommand(const std::string& simFile, std::string outDir, const RunOptions&
         return kIoError;
     }
     if (res.completed) fs::rename(partial, results);
+    {
+        std::ofstream sj(fs::path(outDir) / "scene.json"), rj(fs::path(outDir) / "run.json");
+        scene.writeJson(sj);
+        hsm::writeRunDescription(rj, sc, {res.completed, res.endTime, res.failure}, HSM_VERSION_STRING);
+        if (!sj || !rj) {
+            std::cerr << "hsm: cannot write scene.json and run.json in '" << outDir << "'\n";
+            return kIoError;
+        }
+    }
     const auto summary = hsm::cli::writeRunSummary(outDir, (res.completed ? results : partial).filename().string(),
                                                    sim.recorder(), *criteriaMap, !res.completed, limits->records());
     if (!summary) return kIoError;
@@ -222,19 +270,27 @@ int runCommand(const std::string& simFile, std::string outDir, const RunOptions&
     char stats[200];
     std::snprintf(stats, sizeof stats, "%d steps, %d evaluations, %.3f s wall clock.", res.steps, res.realizations,
                   res.wallSeconds);
+    // The report shows the log, so it is written last; a partial run's report says it is partial.
+    const auto report = [&]() {
+        if (!opt.report) return kOk;
+        logFile.flush();
+        const int rc = hsm::cli::reportCommand(outDir, "", reportTemplate, hsm::ReportOptions().maxPlotPoints, quiet);
+        return rc == 0 ? kOk : rc == kIoError ? kIoError : kRunFailed;
+    };
     if (!res.completed) {
         log.error("The simulation failed: " + res.failure + ". The " + std::to_string(sim.recorder().numRows()) +
                   " rows up to t = " + hsm::formatSeconds(res.endTime) + " are in " + partial.filename().string() +
                   " (partial).");
         std::cerr << "hsm: error: the simulation failed: " << res.failure << "\n"
                   << "hsm: partial results up to t = " << res.endTime << " s in " << partial.string() << "\n";
+        report();
         return kRunFailed;
     }
     log.status(std::string("The simulation completed: ") + stats);
     if (!quiet)
         std::cout << "hsm: " << sim.recorder().numRows() << " rows x " << sim.recorder().channels().size()
                   << " channels written to " << results.string() << " (" << stats << ")\n";
-    return kOk;
+    return report();
 }
 
 int settleCommand(const std::string& simFile, const std::string& outFile, bool quiet)
@@ -538,7 +594,26 @@ int main(int argc, char** argv)
                     "Write the first and last bodies' pose at every integrator step to this file (debugging)");
     run->add_option("--criteria-map", runOpt.criteriaMap,
                     "Column map (JSON, docs/injury.md) for summary.json's injury criteria")->check(CLI::ExistingFile);
+    run->add_flag("--report", runOpt.report, "Also write report.html: 3D animation, plots, criteria, inputs (docs/report.md)");
+    run->add_option("--template", runOpt.reportTemplate, "The report page template (default: the one built with hsm)");
+    run->add_option("--animation-frames", runOpt.animationFrames,
+                    "At most this many rows are sampled into scene.json for the animation")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    run->add_flag("--visualize", runOpt.visualize, "Show the run in Simbody's Visualizer as it is computed (needs a display)");
+    run->add_option("--slow-motion", runOpt.slowMotion, "Visualizer: wall seconds per simulated second")
+        ->capture_default_str()->check(CLI::PositiveNumber);
     run->add_flag("-q,--quiet", runOpt.quiet, "Print nothing on success");
+
+    std::string reportDir, reportOut, reportTemplate;
+    int reportMaxPoints = hsm::ReportOptions().maxPlotPoints;
+    bool reportQuiet = false;
+    auto* reportCmd = app.add_subcommand("report", "Write report.html for the output folder of an 'hsm run' (docs/report.md)");
+    reportCmd->add_option("DIR", reportDir, "Output folder of hsm run")->required();
+    reportCmd->add_option("-o,--output", reportOut, "Report file (default: DIR/report.html)");
+    reportCmd->add_option("--template", reportTemplate, "The report page template (default: the one built with hsm)");
+    reportCmd->add_option("--max-points", reportMaxPoints, "Plots: more rows than this are min-max decimated")
+        ->capture_default_str();
+    reportCmd->add_flag("-q,--quiet", reportQuiet, "Print nothing on success");
 
     std::string importIn, importOut;
     bool importQuiet = false;
@@ -617,6 +692,7 @@ int main(int argc, char** argv)
         if (*rate) return rateCommand(rateOpt);
         if (*import) return hsm::cli::importCommand(importIn, importOut, importQuiet);
         if (*criteria) return hsm::cli::criteriaCommand(critResults, critMap, critOut, critQuiet);
+        if (*reportCmd) return hsm::cli::reportCommand(reportDir, reportOut, reportTemplate, reportMaxPoints, reportQuiet);
         if (*schema) {
             std::cout << hsm::schemaReferenceMarkdown();
             return kOk;

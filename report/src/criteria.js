@@ -31,16 +31,21 @@ export function renderCriteria(container, summary) {
   parts.push(`<table class="criteria"><thead><tr><th>Criterion</th><th>Value</th><th>Unit</th><th>Time (s)</th><th>Status</th><th>Details</th></tr></thead>
     <tbody>${rows.join('') || '<tr><td colspan="6">none</td></tr>'}</tbody></table>`);
 
-  const loads = summary.loads || {};
-  const loadRows = [];
-  for (const [el, qs] of Object.entries(loads))
-    for (const [q, v] of Object.entries(qs || {})) {
+  // Peak loads: one row per element, one column per quantity (value and its time), so that the
+  // levels of the spine can be compared down a column.
+  const loads = Object.entries(summary.loads || {});
+  const quantities = [...new Set(loads.flatMap(([, qs]) => Object.keys(qs || {})))];
+  if (loads.length) {
+    const cell = (v) => {
       const o = v && typeof v === 'object' ? v : { value: v };
-      const extra = Object.entries(o).filter(([k]) => k !== 'value' && k !== 'time');
-      loadRows.push(`<tr><th>${esc(el)}</th><td>${esc(q)}</td><td class="num">${esc(show(o.value))}</td><td class="num">${esc(show(o.time))}</td><td>${esc(show(Object.fromEntries(extra)))}</td></tr>`);
-    }
-  if (loadRows.length)
-    parts.push(`<h3>Peak loads</h3><table class="criteria"><thead><tr><th>Element</th><th>Quantity</th><th>Peak</th><th>Time (s)</th><th>Other</th></tr></thead><tbody>${loadRows.join('')}</tbody></table>`);
+      if (o.value === undefined || o.value === null) return '<td></td>';
+      const t = typeof o.time === 'number' ? ` <span class="muted">@ ${+(1e3 * o.time).toPrecision(4)} ms</span>` : '';
+      return `<td class="num">${esc(show(o.value))}${o.unit ? ' ' + esc(o.unit) : ''}${t}</td>`;
+    };
+    parts.push(`<h3>Peak loads</h3><table class="criteria loads"><thead><tr><th>Element</th>${
+      quantities.map((q) => `<th>${esc(q.replace(/_/g, ' '))}</th>`).join('')}</tr></thead><tbody>${
+      loads.map(([el, qs]) => `<tr><th>${esc(el)}</th>${quantities.map((q) => cell((qs || {})[q])).join('')}</tr>`).join('')}</tbody></table>`);
+  }
 
   const lim = summary.limits;
   if (lim && typeof lim === 'object') {

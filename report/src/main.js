@@ -33,6 +33,7 @@ function buildControls(player, view, n) {
     <span id="time-readout" class="readout"></span>
     <label>speed <select id="speed">${SPEEDS.map((s) => `<option value="${s}"${s === player.speed ? ' selected' : ''}>${s}×</option>`).join('')}</select></label>
     <span class="views">view ${['side', 'front', 'top', 'free'].map((v) => `<button data-view="${v}">${v}</button>`).join('')}</span>
+    <label title="Keep the camera on the model's centroid as it travels"><input id="follow" type="checkbox"${view.follow ? ' checked' : ''}> follow</label>
     <button id="btn-frame-png" title="Save the current 3D frame as PNG">Frame PNG</button>`;
   const play = $('btn-play');
   play.onclick = () => (player.playing ? player.pause() : player.play());
@@ -43,6 +44,7 @@ function buildControls(player, view, n) {
   scrub.oninput = () => { player.pause(); player.setFrame(+scrub.value); };
   $('speed').onchange = (e) => { player.speed = +e.target.value; if (player.playing) { player.pause(); player.play(); } };
   for (const b of c.querySelectorAll('[data-view]')) b.onclick = () => view.setView(b.dataset.view);
+  $('follow').onchange = (e) => view.setFollow(e.target.checked);
   $('btn-frame-png').onclick = () => download(view.toPNG(), `frame-${String(player.frame).padStart(4, '0')}.png`);
   const readout = $('time-readout');
   player.onFrame((i, t) => {
@@ -66,8 +68,15 @@ function buildLayerToggles(view, data) {
   };
   for (const e of data.scene.elements) if (e.kind + 's' in have) have[e.kind + 's']++; else if (e.kind === 'load_cell') have.load_cells++;
   const box = $('layers');
-  box.innerHTML = LAYERS.filter((l) => have[l]).map((l) => `<label><input type="checkbox" data-layer="${l}" checked> ${LAYER_LABELS[l]}</label>`).join('');
-  for (const cb of box.querySelectorAll('input')) cb.onchange = () => view.setLayerVisible(cb.dataset.layer, cb.checked);
+  // Hundreds of node markers hide the shapes of a full model: they start hidden there.
+  const nodeCount = data.scene.bodies.reduce((n, b) => n + (b.nodes ? b.nodes.length : 0), 0);
+  const startHidden = new Set(nodeCount > 150 ? ['nodes'] : []);
+  box.innerHTML = LAYERS.filter((l) => have[l]).map((l) =>
+    `<label><input type="checkbox" data-layer="${l}"${startHidden.has(l) ? '' : ' checked'}> ${LAYER_LABELS[l]}</label>`).join('');
+  for (const cb of box.querySelectorAll('input')) {
+    cb.onchange = () => view.setLayerVisible(cb.dataset.layer, cb.checked);
+    if (!cb.checked) view.setLayerVisible(cb.dataset.layer, false);
+  }
   if (have.muscles) {
     const lg = $('force-legend');
     lg.hidden = false;

@@ -2,7 +2,7 @@
 // transforms and the element lines' vertex buffers (no allocation in setFrame).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { bodyGeometry, planeGeometry } from './shapes.js';
+import { nodeHullGeometry, massEllipsoidGeometry, planeGeometry } from './shapes.js';
 import { forceColor, FORCE_COLOR_ZERO, FORCE_COLOR_MAX } from './colors.js';
 
 // Element types the user can show or hide (the toggles).
@@ -91,13 +91,20 @@ export class SceneView {
     const originMat = new THREE.MeshBasicMaterial({ color: 0x202020 });
     const nodeMat = new THREE.PointsMaterial({ color: 0x303a48, size: 4, sizeAttenuation: false });
     this.bodyShapes = {};
+    const musclePoints = new Map(); // body -> its muscle path points, left out of its hull
+    for (const e of elements) if (e.kind === 'muscle')
+      for (const q of e.points) (musclePoints.get(q.body) || musclePoints.set(q.body, []).get(q.body)).push(q.p);
     bodies.forEach((b, i) => {
-      const { geometry, kind } = bodyGeometry(b);
-      this.bodyShapes[b.name] = kind;
+      const hull = nodeHullGeometry(b, musclePoints.get(b.name) || []);
+      const mass = massEllipsoidGeometry(b);
+      this.bodyShapes[b.name] = hull ? 'hull' : mass.kind;
       const hue = (i * 0.137) % 1;
-      const mat = new THREE.MeshLambertMaterial({ color: new THREE.Color().setHSL(hue, 0.45, 0.6),
-        transparent: true, opacity: 0.45, depthWrite: false, side: THREE.DoubleSide });
-      this._sub(b.name, 'bodies').add(new THREE.Mesh(geometry, mat));
+      const colour = new THREE.Color().setHSL(hue, 0.45, 0.6);
+      const mat = (opacity) => new THREE.MeshLambertMaterial({ color: colour, transparent: true, opacity, depthWrite: false,
+        side: THREE.DoubleSide });
+      // With a hull the ellipsoid is only a faint envelope of the mass; without, it is the body.
+      this._sub(b.name, 'bodies').add(new THREE.Mesh(mass.geometry, mat(hull ? 0.12 : 0.45)));
+      if (hull) this._sub(b.name, 'bodies').add(new THREE.Mesh(hull.geometry, mat(0.6)));
       this._sub(b.name, 'origins').add(new THREE.Mesh(originGeom, originMat));
       if (b.nodes && b.nodes.length) this._sub(b.name, 'nodes').add(pointsOf(b.nodes.map((n) => n.p), nodeMat));
     });
@@ -235,7 +242,9 @@ export class SceneView {
     return out;
   }
 
-  // The whole run's extent, so the camera frames every pose.
+  // The camera frames either the whole run's extent or, when the model travels far compared with
+  // its own size (a sled run: ~1 m of travel for a 0.3 m neck), the model itself, following the
+  // centroid of its bodies (`follow`, on by default then).
   _fitView() {
     const box = new THREE.Box3();
     const v = new THREE.Vector3();
@@ -246,8 +255,40 @@ export class SceneView {
     for (const n of this.data.groundNodes) box.expandByPoint(v.fromArray(n.p));
     for (const p of this.data.planes) if (p.frame === 'ground') box.expandByPoint(v.fromArray(p.points[0]));
     if (box.isEmpty()) box.expandByPoint(v.set(0, 0, 0));
-    this.center = box.getCenter(new THREE.Vector3());
-    this.radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2 * 1.1 + 0.05, 0.1); // + body size
+    this.runCenter = box.getCenter(new THREE.Vector3());
+    this.runRadius = Math.max(box.getSize(new THREE.Vector3()).length() / 2 * 1.1 + 0.05, 0.1); // + body size
+
+    // Centroid of the bodies per frame, and the model's size about it (over every frame).
+    const bodies = this.data.bodies.map((b) => this.sources.get(b.name)).filter((s) => s.pose);
+    this.centroids = new Float64Array(3 * this.frameCount);
+    let reach = 0;
+    for (let f = 0; f < this.frameCount; f++) {
+      const c = [0, 0, 0];
+      for (const s of bodies) for (let k = 0; k < 3; k++) c[k] += s.pose[7 * f + k] / bodies.length;
+      this.centroids.set(c, 3 * f);
+      for (const s of bodies) reach = Math.max(reach, Math.hypot(s.pose[7 * f] - c[0], s.pose[7 * f + 1] - c[1], s.pose[7 * f + 2] - c[2]));
+    }
+    this.modelRadius = Math.max(reach + 0.13, 0.1); // + the bodies' own size (a head is ~0.1 m in radius)
+    let travel = 0;
+    for (let f = 1; f < this.frameCount && bodies.length; f++)
+      travel = Math.max(travel, Math.hypot(this.centroids[3 * f] - this.centroids[0], this.centroids[3 * f + 1] - this.centroids[1],
+        this.centroids[3 * f + 2] - this.centroids[2]));
+    this.follow = bodies.length > 0 && travel > this.modelRadius;
+    this._applyFit();
+  }
+
+  _applyFit() {
+    this.radius = this.follow ? this.modelRadius : this.runRadius;
+    this.center = this.follow ? this._centroid(this.frame, new THREE.Vector3()) : this.runCenter.clone();
+  }
+
+  _centroid(i, out) { return out.set(this.centroids[3 * i], this.centroids[3 * i + 1], this.centroids[3 * i + 2]); }
+
+  /// Whether the camera moves with the model's centroid (keeping its direction and distance).
+  setFollow(on) {
+    this.follow = !!on;
+    this._applyFit();
+    this.setView(this.viewName || 'side');
   }
 
   setView(name) {
@@ -260,6 +301,8 @@ export class SceneView {
       free: [0.55 * D, 0.65 * D, -0.5 * D],
     }[name];
     if (!off) throw new Error(`unknown view "${name}"`);
+    this.viewName = name;
+    if (this.follow) this._centroid(this.frame, c);
     this.camera.position.set(c.x + off[0], c.y + off[1], c.z + off[2]);
     this.controls.target.copy(c);
     this.controls.update();
@@ -276,6 +319,14 @@ export class SceneView {
     const n = this.frameCount;
     if (!n) { this.render(); return; }
     i = Math.max(0, Math.min(n - 1, Math.round(i)));
+    if (this.follow && this.controls) {
+      // Shift camera and target by the centroid's motion: the user's orbit stays as it was.
+      const d = this._centroid(i, this._d).sub(this._centroid(this.frame, this._a));
+      this.camera.position.add(d);
+      this.controls.target.add(d);
+      this.center.add(d);
+      this.controls.update();
+    }
     this.frame = i;
     const k = 7 * i;
     for (const s of this.sourceList) {

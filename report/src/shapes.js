@@ -1,7 +1,8 @@
 // Static body shapes in the BODY frame (origin = centre of mass, body axes).
-// A body with at least 4 non-coplanar nodes is drawn as the convex hull of its nodes (what the model's
-// geometry really spans); otherwise as the ellipsoid of uniform density with the same mass and principal
-// inertia (the only size information the model carries).
+// A body is drawn twice: faintly, as the ellipsoid of uniform density with its mass and principal
+// inertia (the "slice" of head or neck the body stands for, spec 4.2.1: the only size the model gives),
+// and, where at least 4 non-coplanar nodes remain once the muscle path points are left out, as the
+// convex hull of those nodes (the bone's landmarks; muscle attachments reach far outside the bone).
 import * as THREE from 'three';
 import { ConvexGeometry } from 'three/examples/jsm/geometries/ConvexGeometry.js';
 
@@ -40,29 +41,39 @@ export function inertiaEllipsoidSemiAxes(mass, inertia) {
   return sq.map(Math.sqrt);
 }
 
-// Geometry for one body: {geometry, kind: 'hull'|'ellipsoid'|'sphere'}.
-export function bodyGeometry(body) {
-  const pts = (body.nodes || []).map((n) => new THREE.Vector3(n.p[0], n.p[1], n.p[2]));
-  if (spansVolume(pts)) return { geometry: new ConvexGeometry(pts), kind: 'hull' };
+// Hull of a body's nodes, leaving out those within 1e-6 m of a point in `exclude` (muscle path points
+// on this body): {geometry, kind: 'hull'} or null when fewer than 4 non-coplanar nodes remain.
+export function nodeHullGeometry(body, exclude = []) {
+  const ex = exclude.map((q) => new THREE.Vector3(q[0], q[1], q[2]));
+  const pts = (body.nodes || []).map((n) => new THREE.Vector3(n.p[0], n.p[1], n.p[2]))
+    .filter((v) => !ex.some((q) => q.distanceTo(v) < 1e-6));
+  return spansVolume(pts) ? { geometry: new ConvexGeometry(pts), kind: 'hull' } : null;
+}
+
+// The mass ellipsoid: {geometry, kind: 'ellipsoid'}, or a 1 cm marker sphere ({kind: 'sphere'}) when
+// mass and inertia give no real ellipsoid, so the body is still seen.
+export function massEllipsoidGeometry(body) {
   const axes = inertiaEllipsoidSemiAxes(body.mass, body.inertia);
   const g = new THREE.SphereGeometry(1, 24, 16);
   if (axes) { g.scale(axes[0], axes[1], axes[2]); return { geometry: g, kind: 'ellipsoid' }; }
-  // No usable inertia: a 1 cm marker sphere rather than nothing, so the body is still seen.
   g.scale(0.01, 0.01, 0.01);
   return { geometry: g, kind: 'sphere' };
 }
 
-// Translucent square of side `size` centred at p1 in the plane through p1, p2, p3 (plane coordinates).
-export function planeGeometry(points, size = 0.3) {
+// The main shape of a body: the hull of its (non-muscle) nodes, else its mass ellipsoid.
+export function bodyGeometry(body, exclude = []) {
+  return nodeHullGeometry(body, exclude) || massEllipsoidGeometry(body);
+}
+
+// The plane's own bounded face, the parallelogram p1 + s (p2 - p1) + t (p3 - p1), s, t in [0, 1]
+// (what hsm's contact planes span), in the coordinates of the plane's frame.
+export function planeGeometry(points) {
   const [p1, p2, p3] = points.map((p) => new THREE.Vector3(p[0], p[1], p[2]));
-  const u = new THREE.Vector3().subVectors(p2, p1);
-  const n = new THREE.Vector3().crossVectors(u, new THREE.Vector3().subVectors(p3, p1));
+  const u = new THREE.Vector3().subVectors(p2, p1), v = new THREE.Vector3().subVectors(p3, p1);
+  const n = new THREE.Vector3().crossVectors(u, v);
   if (!(u.lengthSq() > 0) || !(n.lengthSq() > 0)) throw new Error('plane points are collinear');
-  u.normalize(); n.normalize();
-  const v = new THREE.Vector3().crossVectors(n, u);
-  const h = size / 2;
-  const corner = (su, sv) => new THREE.Vector3().copy(p1).addScaledVector(u, su * h).addScaledVector(v, sv * h);
-  const c = [corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)];
+  const p4 = new THREE.Vector3().copy(p2).add(v);
+  const c = [p1, p2, p4, p3];
   const pos = new Float32Array([...c[0].toArray(), ...c[1].toArray(), ...c[2].toArray(),
                                 ...c[0].toArray(), ...c[2].toArray(), ...c[3].toArray()]);
   const g = new THREE.BufferGeometry();

@@ -38,6 +38,10 @@ function readCsv(path) {
 // Agreement to float32 precision: the page holds float32 copies of the doubles the CSV prints to 12
 // digits, so they differ by at most half a float32 ulp (2^-24 relative) plus the CSV's rounding.
 const f32Close = (page, csv) => Math.abs(page - csv) <= 2 ** -24 * Math.abs(csv) * (1 + 1e-6) + 1e-12 * Math.max(1, Math.abs(csv)) + 1e-300;
+// The animation's poses are rounded twice on their way to the page: to 9 significant digits in
+// scene.json (enough to name every float32), then to float32. Rounding twice can land on the
+// neighbouring float32, so they agree with the CSV to one float32 ulp (2^-23 relative), not half.
+const f32CloseTwice = (page, csv) => Math.abs(page - csv) <= 2 ** -23 * Math.abs(csv) * (1 + 1e-6) + 1e-12 * Math.max(1, Math.abs(csv)) + 1e-300;
 
 const csv = readCsv(csvPath);
 const fileUrl = pathToFileURL(reportPath).href;
@@ -94,11 +98,27 @@ try {
   const pos0 = await page.evaluate((names) => names.map((n) => window.hsmReport.bodyPosition(n)), info.bodies);
   const sL = await snap(last, 'last');
   check(sL.frame === last && Math.abs(sL.time - info.frameTimes[last]) < 1e-12, `setFrame(${last}) shows the last frame`, `frameIndex ${sL.frame}, time ${sL.time}`);
-  const posL = await page.evaluate((names) => names.map((n) => window.hsmReport.bodyPosition(n)), info.bodies);
-  const moved = info.bodies.map((n, k) => [n, Math.hypot(...posL[k].map((v, j) => v - pos0[k][j]))]).filter(([, d]) => d > 1e-6);
-  check(moved.length > 0, 'at least one body moved between the first and the last frame',
+  // The frame where the bodies are farthest from where they started (an oscillating run may end
+  // where it began), from the pose data; the scene must show them there.
+  const far = await page.evaluate(() => {
+    const d = window.hsmReport.data;
+    let best = 0, bestSum = -1;
+    for (let f = 0; f < window.hsmReport.frameCount; ++f) {
+      let sum = 0;
+      for (const b of d.scene.bodies) {
+        const p = d.scene.poses.get(b.name);
+        sum += Math.hypot(p[7 * f] - p[0], p[7 * f + 1] - p[1], p[7 * f + 2] - p[2]);
+      }
+      if (sum > bestSum) { bestSum = sum; best = f; }
+    }
+    return best;
+  });
+  const sF = await snap(far, 'far');
+  const posF = await page.evaluate((names) => names.map((n) => window.hsmReport.bodyPosition(n)), info.bodies);
+  const moved = info.bodies.map((n, k) => [n, Math.hypot(...posF[k].map((v, j) => v - pos0[k][j]))]).filter(([, d]) => d > 1e-6);
+  check(moved.length > 0, `at least one body moved between the first frame and frame ${far} (where the bodies are farthest from their start)`,
     moved.length ? moved.map(([n, d]) => `${n} ${d.toExponential(3)} m`).join(', ') : `bodies: ${info.bodies.join(', ')}`);
-  check(sL.diffFraction >= 0.001, 'canvas pixels differ between the first and the last frame (>= 0.1% of pixels)', `${(100 * sL.diffFraction).toFixed(3)}% differ`);
+  check(sF.diffFraction >= 0.001, `canvas pixels differ between the first frame and frame ${far} (>= 0.1% of pixels)`, `${(100 * sF.diffFraction).toFixed(3)}% differ`);
 
   // The 3D scene's body origins against the recorded centre-of-mass channels, at frames whose time
   // is a results.csv row (up to 25 frames spread over the run).
@@ -115,7 +135,7 @@ try {
     withCols.forEach((n, k) => ['x', 'y', 'z'].forEach((a, j) => {
       compared++;
       const want = csv.col(`${n}.position.${a}`)[r];
-      if (!f32Close(got[k][j], want)) bad.push(`${n}.position.${a} at t=${csvT[r]}: scene ${got[k][j]}, results.csv ${want}`);
+      if (!f32CloseTwice(got[k][j], want)) bad.push(`${n}.position.${a} at t=${csvT[r]}: scene ${got[k][j]}, results.csv ${want}`);
     }));
   }
   if (withCols.length && compared)
@@ -163,7 +183,9 @@ try {
   });
   // The shown frame is the latest at or before sim time = wall x speed (ended early only at the last frame).
   const simT = Math.min(played.wall * played.speed, played.end);
-  check(played.f1 > 0 && played.t1 <= simT + 1e-9 && (played.t1 > 0.5 * simT || played.f1 === last), 'play() advances the animation at its speed',
+  // Only bounds that hold on a loaded machine: the page's clock ticks when it gets to render, so a
+  // busy CPU lets the shown frame lag the wall clock, but never run ahead of it.
+  check(played.f1 > 0 && played.t1 <= simT + 1e-9, 'play() advances the animation, never ahead of wall time x speed',
     `after ${played.wall.toFixed(2)} s at ${played.speed}x: frame ${played.f1}, t = ${played.t1} s (sim time ${simT.toFixed(4)} s)`);
   check(played.f2 === played.f1, 'pause() holds the frame', `frame ${played.f1} then ${played.f2}`);
 

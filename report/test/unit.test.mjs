@@ -2,7 +2,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import * as THREE from 'three';
-import { inertiaEllipsoidSemiAxes, spansVolume, bodyGeometry, planeGeometry } from '../src/shapes.js';
+import { inertiaEllipsoidSemiAxes, spansVolume, bodyGeometry, planeGeometry, nodeHullGeometry, massEllipsoidGeometry } from '../src/shapes.js';
 import { decodeArray, decodeReport } from '../src/data.js';
 import { Player } from '../src/player.js';
 import { niceTicks } from '../src/export.js';
@@ -38,14 +38,42 @@ test('a body with 4+ non-coplanar nodes is their convex hull; else the inertia e
   close(ell.boundingBox.max.z, 0.05, 1e-8, 'ellipsoid z extent (float32 geometry)');
 });
 
-test('plane square: side 0.3 m, centred on the first point, in the plane of the three points', () => {
-  const { surface } = planeGeometry([[0, 0, 0.5], [1, 0, 0.5], [0, 1, 0.5]]);
+test('plane face: the parallelogram p1 + s (p2 - p1) + t (p3 - p1), s, t in [0, 1]', () => {
+  const { surface, outline } = planeGeometry([[0, 0, 0.5], [1, 0, 0.5], [0.5, 2, 0.5]]);
   surface.computeBoundingBox();
   const bb = surface.boundingBox;
-  close(bb.min.x, -0.15, 1e-7, 'min x'); close(bb.max.x, 0.15, 1e-7, 'max x');
-  close(bb.min.y, -0.15, 1e-7, 'min y'); close(bb.max.y, 0.15, 1e-7, 'max y');
+  close(bb.min.x, 0, 1e-7, 'min x'); close(bb.max.x, 1.5, 1e-7, 'max x (p2 + p3 - p1)');
+  close(bb.min.y, 0, 1e-7, 'min y'); close(bb.max.y, 2, 1e-7, 'max y');
   close(bb.min.z, 0.5, 1e-7, 'z'); close(bb.max.z, 0.5, 1e-7, 'z');
+  // Area of the two triangles = |(p2 - p1) x (p3 - p1)| = 2.
+  const p = surface.getAttribute('position');
+  let area = 0;
+  const a = new THREE.Vector3(), b = new THREE.Vector3(), c = new THREE.Vector3();
+  for (let i = 0; i < p.count; i += 3) {
+    a.fromBufferAttribute(p, i); b.fromBufferAttribute(p, i + 1); c.fromBufferAttribute(p, i + 2);
+    area += b.sub(a).cross(c.sub(a)).length() / 2;
+  }
+  close(area, 2, 1e-6, 'area');
+  assert.equal(outline.getAttribute('position').count, 5, 'closed outline of 4 corners');
   assert.throws(() => planeGeometry([[0, 0, 0], [1, 0, 0], [2, 0, 0]]), /collinear/);
+});
+
+test('a body hull leaves out the muscle path points', () => {
+  const cube = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [0, 0, 1], [1, 0, 1], [0, 1, 1], [1, 1, 1]];
+  const far = [5, 5, 5];
+  const body = { mass: 1, inertia: [1, 1, 1], nodes: [...cube, far].map((p) => ({ p })) };
+  const volumeOf = (g) => {
+    const p = g.getAttribute('position');
+    let vol = 0;
+    const a = new THREE.Vector3(), b = new THREE.Vector3(), c = new THREE.Vector3();
+    for (let i = 0; i < p.count; i += 3) { a.fromBufferAttribute(p, i); b.fromBufferAttribute(p, i + 1); c.fromBufferAttribute(p, i + 2); vol += a.dot(b.cross(c)) / 6; }
+    return Math.abs(vol);
+  };
+  close(volumeOf(nodeHullGeometry(body, [far]).geometry), 1, 1e-6, 'unit cube without the muscle point');
+  // With it: the cube plus the pyramid from (5,5,5) over the three faces it sees, 1 + 3 * (1/3 * 1 * 4) = 5.
+  close(volumeOf(nodeHullGeometry(body, []).geometry), 5, 1e-6, 'hull with the far point');
+  assert.equal(nodeHullGeometry(body, cube.slice(0, 6)), null, 'three nodes left: no hull');
+  assert.equal(massEllipsoidGeometry({ mass: 0, inertia: [1, 1, 1] }).kind, 'sphere');
 });
 
 test('typed arrays decode from little-endian base64', () => {

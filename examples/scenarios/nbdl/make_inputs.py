@@ -14,6 +14,15 @@ value in SI, model frame x forward, y right, z down; docs/nbdl-inputs.md gives e
   t1_ry_<run>.csv    T1 rotation about model +y, rad = -NBDL y rotation (deg, flexion +) * pi/180
                      (a positive rotation about the model's +y axis is extension)
 
+and, for the run report's <corridor> elements, the volunteers' pointwise mean +- 1 SD of the head
+responses in the model's channel conventions (columns t_s, mean, sd):
+
+  corridor_head_ax.csv     Head.acceleration.x, m/s^2          = +9.80665 * NBDL head CG x (g)
+  corridor_head_az.csv     Head.acceleration.z, m/s^2          = -9.80665 * NBDL head CG z (g)
+  corridor_head_alpha.csv  Head.angular_acceleration.y, rad/s^2 = -NBDL y angular acceleration
+  corridor_head_pitch.csv  Head.orientation.pitch change, deg   = -NBDL y rotation (flexion +)
+                           (a change from the start: the scenarios say baseline="start")
+
 Values are as stored (unfiltered); the scenarios filter them with the forcing's cfc attribute.
 Time zero is the stored one (the pulse starts near 52 ms). Prints the integral of each x
 acceleration (the README states about -17 m/s per run). Python 3 standard library only.
@@ -45,6 +54,39 @@ CHANNELS = [
     ("t1_ry", "NBDL15gFrontal_T1_YrotDisp.csv", -math.pi / 180, "rad", "T1 rotation about y",
      "value = -pi/180 * NBDL y rotation (deg, flexion +); about the model's +y (right) a positive angle is extension"),
 ]
+
+
+CORRIDOR_HEADER = """# NBDL -15 Gx frontal sled, 7 human volunteers (runs 1635 1636 1637 1638 1639 1641 1644): {what},
+#   pointwise mean and sample SD of the 7 runs (unfiltered, as stored).
+# Source: Ewing CL, Thomas DJ (1972) Human Head and Neck Response to Impact Acceleration, NAMRL Monograph 21,
+#   Naval Aerospace Medical Research Laboratory; NHTSA Biomechanics Test Database. US-Government test data.
+# Digitised copy: Hartlen DC, Cronin DS (2022) ARCGen, Front. Bioeng. Biotechnol. 10:843148,
+#   doi:10.3389/fbioe.2022.843148, as stored in shared/validation/nbdl_frontal_15g/{src} (mean_all7, sd_all7).
+# Converted by examples/scenarios/nbdl/make_inputs.py: {conv}
+# For <corridor element="Head" quantity="{quantity}" file="..."/>. Columns: t (s), mean and sd ({unit}).
+"""
+
+CORRIDORS = [
+    # (output name, source file, factor, unit, channel quantity, what, conversion text)
+    ("corridor_head_ax", "NBDL15gFrontal_Head_XAccel.csv", G, "m/s^2", "acceleration.x", "head CG x acceleration",
+     "mean = 9.80665 * NBDL mean (g), sd = 9.80665 * NBDL sd; x forward in both frames"),
+    ("corridor_head_az", "NBDL15gFrontal_Head_ZAccel.csv", -G, "m/s^2", "acceleration.z", "head CG z acceleration",
+     "mean = -9.80665 * NBDL mean (g), sd = 9.80665 * NBDL sd; NBDL z is up, the model's z is down"),
+    ("corridor_head_alpha", "NBDL15gFrontal_Head_YrotAccel.csv", -1.0, "rad/s^2", "angular_acceleration.y",
+     "head angular acceleration about y",
+     "mean = -NBDL mean (rad/s^2, flexion +), sd = NBDL sd; about the model's +y a positive angle is extension"),
+    ("corridor_head_pitch", "NBDL15gFrontal_Head_YrotDisp.csv", -1.0, "deg", "orientation.pitch",
+     "head rotation about y, as a change of the model's pitch from the start",
+     "mean = -NBDL mean (deg, flexion +), sd = NBDL sd; the model's pitch is about +y (extension +)"),
+]
+
+
+def write_corridor(path, header_text, times_ms, mean, sd):
+    with open(path, "w", newline="") as f:
+        f.write(header_text)
+        f.write("t_s,mean,sd\n")
+        for t, m, s in zip(times_ms, mean, sd):
+            f.write("%.4f,%.9g,%.9g\n" % (t * 1e-3, m + 0.0, s + 0.0))
 
 
 RUN_OUT_MS = 10.0    # angular velocity ramped to zero over this time after the last sample
@@ -130,6 +172,15 @@ def main():
             else:
                 print("%s_%s: peak %.2f deg extension-positive (%.2f deg flexion)" % (
                     prefix, run, max(values, key=abs) * 180 / math.pi, -max(values, key=abs) * 180 / math.pi))
+    for name, fname, factor, unit, quantity, what, conv in CORRIDORS:
+        header, data = read_channel(os.path.join(src, fname))
+        if header[0] != "time_ms" or "mean_all7" not in header or "sd_all7" not in header:
+            sys.exit("%s: expected the columns time_ms, mean_all7 and sd_all7" % fname)
+        im, isd = header.index("mean_all7"), header.index("sd_all7")
+        write_corridor(os.path.join(out, name + ".csv"),
+                       CORRIDOR_HEADER.format(what=what, src=fname, conv=conv, quantity=quantity, unit=unit),
+                       [r[0] for r in data], [factor * r[im] for r in data], [abs(factor) * r[isd] for r in data])
+        print("%s: %d rows" % (name, len(data)))
 
 
 if __name__ == "__main__":

@@ -341,6 +341,25 @@ std::vector<ElementDef> makeSchema()
            "spring: force length; disc: force moment rotation axial_strain Fx Fy Fz Mx My Mz; facet: volume pressure force; plane: position force; muscle: stimulus stress activation strain strain_rate force length; load_cell: Fx Fy Fz Mx My Mz. Default: all."},
           {"names", K::Text, "", OPT, "*", R::Any, "",
            "Element names separated by `;`, or `*` for all of that type."}}},
+        {"corridor", "simulation",
+         "A reference band for one output channel, e.g. volunteers' mean +- 1 SD, drawn over that channel's plot in "
+         "the run report (docs/report.md#corridors). The channel is recorded even if the <output> selection leaves it out. "
+         "The CSV file ('#' comment lines allowed) has the time in its first column and the band as the columns "
+         "`lower` and `upper`, or `mean` and `sd` (band mean +- sd); a `mean` column is drawn as the centre line.",
+         {{"element", K::Text, "", REQ, nullptr, R::Any, "", "Name of a body, frame, spring, disc, facet, plane, muscle or load cell."},
+          {"quantity", K::Text, "", REQ, nullptr, R::Any, "",
+           "Its quantity, with the component where it has several: e.g. `acceleration.x`, `Fz`."},
+          {"file", K::Text, "", REQ, nullptr, R::Any, "", "The CSV file, relative to this file."},
+          {"label", K::Text, "", OPT, nullptr, R::Any, "", "Legend text (default: the file's name)."},
+          {"time_scale", K::Real, "", OPT, "1", R::Positive, "", "Time in s = time_scale x the first column (0.001 for ms)."},
+          {"time_offset", K::Real, "s", OPT, "0", R::Any, "", "... + time_offset."},
+          {"scale", K::Real, "", OPT, "1", R::Any, "",
+           "Channel value = scale x the file's values (e.g. 9.80665 for g, -1 for an opposite sign convention); a "
+           "negative scale swaps lower and upper."},
+          {"baseline", K::Choice, "", OPT, "zero", R::Any, "zero|start",
+           "zero: the band is in the channel's own values; start: it is a change from the channel's value at the "
+           "start time (e.g. a rotation measured from the initial posture)."},
+          {"source", K::Text, "", OPT, nullptr, R::Any, "", "Where the data come from."}}},
     };
 }
 

@@ -527,17 +527,17 @@ private:
         }
     }
 
-    void limits()
+    /// Whether `element.quantity` names a channel: reports what is wrong with it under `label`.
+    bool channelExists(const SourceLoc& loc, const std::string& label, const std::string& element, const std::string& quantity)
     {
-        for (const auto& l : m_.limits) {
-            const std::string label = "<limit " + l.element + "." + l.quantity + ">";
-            const std::optional<ElementKind> kind = elementKindOf(m_, l.element);
-            if (!kind) {
-                if (!l.element.empty()) d_.error(l.loc, label, "no element named '" + l.element + "'");
-                continue;
-            }
-            const std::string base = l.quantity.substr(0, l.quantity.find('.'));
-            const std::string comp = l.quantity.find('.') == std::string::npos ? "" : l.quantity.substr(l.quantity.find('.') + 1);
+        const std::optional<ElementKind> kind = elementKindOf(m_, element);
+        if (!kind) {
+            if (!element.empty()) d_.error(loc, label, "no element named '" + element + "'");
+            return false;
+        }
+        const int errorsBefore = d_.numErrors();
+            const std::string base = quantity.substr(0, quantity.find('.'));
+            const std::string comp = quantity.find('.') == std::string::npos ? "" : quantity.substr(quantity.find('.') + 1);
             const auto& qs = channelQuantities(*kind);
             const auto comps = channelComponents(*kind, base);
             const auto join = [](const std::vector<std::string>& v) {
@@ -546,16 +546,24 @@ private:
                 return out;
             };
             if (std::find(qs.begin(), qs.end(), base) == qs.end())
-                d_.error(l.loc, label, "a " + std::string(toString(*kind)) + " has no quantity '" + base + "' (it has: " + join(qs) + ")");
+                d_.error(loc, label, "a " + std::string(toString(*kind)) + " has no quantity '" + base + "' (it has: " + join(qs) + ")");
             else if (comps.empty() && !comp.empty())
-                d_.error(l.loc, label, "quantity '" + base + "' of a " + toString(*kind) + " has no components");
+                d_.error(loc, label, "quantity '" + base + "' of a " + toString(*kind) + " has no components");
             else if (!comps.empty() && std::find(comps.begin(), comps.end(), comp) == comps.end())
             {
                 std::string choices;
                 for (size_t i = 0; i < comps.size(); ++i)
                     choices += (i == 0 ? "" : i + 1 == comps.size() ? " or " : ", ") + base + "." + comps[i];
-                d_.error(l.loc, label, "quantity '" + base + "' has components: give " + choices);
+                d_.error(loc, label, "quantity '" + base + "' has components: give " + choices);
             }
+        return d_.numErrors() == errorsBefore;
+    }
+
+    void limits()
+    {
+        for (const auto& l : m_.limits) {
+            const std::string label = "<limit " + l.element + "." + l.quantity + ">";
+            if (!channelExists(l.loc, label, l.element, l.quantity)) continue;
             if (!l.min && !l.max) d_.error(l.loc, label, "give min, max or both");
             else if (l.min && l.max && !(*l.min < *l.max))
                 d_.error(l.loc, label, "min " + num(*l.min) + " is not below max " + num(*l.max));
@@ -632,6 +640,12 @@ private:
                     for (const auto& mu : m_.muscles) found = found || mu.name == n;
                 if (!found) d_.error(o.loc, ol, "no " + std::string(toString(o.kind)) + " named '" + n + "'");
             }
+        }
+        std::set<std::string> corridorChannels;
+        for (const auto& c : s.corridors) {
+            const std::string cl = "<corridor " + c.channel() + ">";
+            if (channelExists(c.loc, cl, c.element, c.quantity) && !corridorChannels.insert(c.channel()).second)
+                d_.error(c.loc, cl, "a second corridor for channel '" + c.channel() + "'");
         }
     }
 

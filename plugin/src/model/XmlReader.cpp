@@ -2,9 +2,11 @@
 
 #include "hsm/elements/MuscleSet.h"
 #include "hsm/analysis/CfcFilter.h"
+#include "hsm/analysis/CsvTable.h"
 #include "hsm/environment/ForcingFunction.h"
 #include "hsm/model/Schema.h"
 #include "hsm/model/Validator.h"
+#include "hsm/output/NumberFormat.h"
 
 #include <tinyxml2.h>
 
@@ -828,6 +830,63 @@ private:
         sc_.model.load_cells.push_back(std::move(c));
     }
 
+    /// A <corridor>: its band is read here, so that a bad file is an input error before any run.
+    CorridorSpec readCorridor(const XMLElement& x, const SourceLoc& loc)
+    {
+        Attributes a(x, *findElementDef("corridor"), loc, diags_);
+        noChildren(x, loc.file, a.label());
+        CorridorSpec c;
+        c.element = a.text("element");
+        c.quantity = a.text("quantity");
+        c.source = a.text("source");
+        c.fromStart = a.text("baseline") == "start";
+        c.loc = loc;
+        const std::string label = "<corridor " + c.channel() + ">";
+        if (!a.has("file")) return c;
+        fs::path p = a.text("file");
+        if (p.is_relative()) p = fs::path(loc.file).parent_path() / p;
+        c.file = p.lexically_normal().string();
+        c.label = a.has("label") ? a.text("label") : p.filename().string();
+        CsvTable t;
+        try {
+            t = readCsvTable(c.file);
+        } catch (const std::exception& e) {
+            diags_.error(loc, label, std::string("attribute 'file': ") + e.what());
+            return c;
+        }
+        const int iMean = t.indexOf("mean"), iSd = t.indexOf("sd"), iLo = t.indexOf("lower"), iUp = t.indexOf("upper");
+        if (!(iLo > 0 && iUp > 0) && !(iMean > 0 && iSd > 0)) {
+            diags_.error(loc, label, "attribute 'file': " + c.file + " has no columns 'lower' and 'upper', nor 'mean' and 'sd' (it has: " +
+                                         t.namesList() + ")");
+            return c;
+        }
+        const double ts = a.real("time_scale"), t0 = a.real("time_offset"), k = a.real("scale");
+        const auto& time = t.columns[0];
+        for (size_t r = 0; r < time.size(); ++r) {
+            if (r > 0 && !(time[r] > time[r - 1])) {
+                diags_.error(loc, label, "attribute 'file': " + c.file + ": the times are not increasing at data row " +
+                                             std::to_string(r + 1) + " (" + formatNumber(time[r - 1]) + ", then " + formatNumber(time[r]) + ")");
+                return c;
+            }
+            double lo, up;
+            if (iLo > 0 && iUp > 0) {
+                lo = t.columns[iLo][r], up = t.columns[iUp][r];
+            } else {
+                lo = t.columns[iMean][r] - t.columns[iSd][r], up = t.columns[iMean][r] + t.columns[iSd][r];
+            }
+            if (up < lo) {
+                diags_.error(loc, label, "attribute 'file': " + c.file + ": data row " + std::to_string(r + 1) +
+                                             " has its upper bound below its lower bound");
+                return c;
+            }
+            c.t.push_back(ts * time[r] + t0);
+            c.lower.push_back(k * (k >= 0 ? lo : up));
+            c.upper.push_back(k * (k >= 0 ? up : lo));
+            if (iMean > 0) c.mean.push_back(k * t.columns[iMean][r]);
+        }
+        return c;
+    }
+
     void readSimulation(const XMLElement& x, const std::string& file)
     {
         const SourceLoc loc{file, x.GetLineNum()};
@@ -900,6 +959,8 @@ private:
                         if (!trim(item).empty()) r.names.push_back(trim(item));
                 }
                 if (o.has("element")) s.outputs.push_back(r);
+            } else if (tag == "corridor") {
+                s.corridors.push_back(readCorridor(*e, l));
             } else {
                 unknownChild(l, "<simulation>", tag, "simulation");
             }

@@ -54,10 +54,19 @@ Simulation::Simulation(const Scenario& scenario, const BuildOptions& build)
     system_.realizeModel(state_);
     state_.setTime(spec_.start);
     model_.applyInitialVelocities(state_);
-    // A limit's channel is recorded whatever the selection: the monitor reads it from the rows.
+    // A limit's or a corridor's channel is recorded whatever the selection: the monitor reads it from the rows.
     std::vector<OutputRequest> requests = spec_.outputs;
-    if (!requests.empty())
+    if (!requests.empty()) {
         for (OutputRequest& r : limitRequests(scenario.model)) requests.push_back(std::move(r));
+        for (const CorridorSpec& c : spec_.corridors) {  // the report draws a corridor over its channel
+            OutputRequest r;
+            r.kind = *elementKindOf(scenario.model, c.element);  // validated
+            r.quantities = {c.quantity.substr(0, c.quantity.find('.'))};
+            r.names = {c.element};
+            r.loc = c.loc;
+            requests.push_back(std::move(r));
+        }
+    }
     recorder_ = std::make_unique<Recorder>(makeChannels(model_, requests));
     if (!spec_.initial_state.empty()) startFrom(readStateFile(spec_.initial_state), spec_.initial_state);
 }
@@ -396,6 +405,7 @@ RunResult Simulation::run(const std::function<void(const Recorder&)>& onRow)
     ts.initialize(state_);
     recorder_->record(system_, ts.getState());
     res.endTime = ts.getState().getTime();
+    if (rowObserver_) rowObserver_(ts.getState());
     if (onRow) onRow(*recorder_);
 
     const double span = spec_.end - spec_.start;
@@ -420,6 +430,7 @@ RunResult Simulation::run(const std::function<void(const Recorder&)>& onRow)
             }
             recorder_->record(system_, s);
             res.endTime = s.getTime();
+            if (rowObserver_) rowObserver_(s);
             if (onRow) onRow(*recorder_);
         }
         res.completed = res.failure.empty();

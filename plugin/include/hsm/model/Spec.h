@@ -260,6 +260,22 @@ struct OutputRequest {
 
 enum class SettleMethod { Dynamic, Static };
 
+/// A reference band for one output channel (e.g. volunteers' mean +- SD), read from a CSV file:
+/// the run report draws it over the channel's plot (docs/report.md#corridors).
+struct CorridorSpec {
+    std::string element;     ///< element name (any type)
+    std::string quantity;    ///< channel quantity, e.g. "acceleration.x"
+    std::string file;        ///< the CSV file, resolved
+    std::string label;       ///< legend text
+    std::string source;
+    bool fromStart = false;  ///< baseline="start": the band is a change from the channel's value at the start time
+    std::vector<double> t;       ///< s, strictly increasing
+    std::vector<double> lower, upper;  ///< the band, in the channel's unit (SI, angles in degrees)
+    std::vector<double> mean;    ///< the band's centre line, if the file gives one (else empty)
+    SourceLoc loc;
+    std::string channel() const { return element + "." + quantity; }
+};
+
 /// How a model settles under gravity before a run (hsm settle).
 struct SettleSpec {
     SettleMethod method = SettleMethod::Dynamic;
@@ -282,6 +298,7 @@ struct SimulationSpec {
     Vec3d gravity_direction{0, 0, 1}; ///< model frame; +z is down
     OutputUnits units = OutputUnits::SI;
     std::vector<OutputRequest> outputs;  ///< empty = everything
+    std::vector<CorridorSpec> corridors; ///< reference bands for the report (their channels are always recorded)
     std::string initial_state;        ///< path of a state file to start from (resolved), or ""
     SettleSpec settle;
     SourceLoc loc;

@@ -75,6 +75,9 @@ public:
     /// Called at every integrator step (not only at print times) during run():
     /// the spec's step-by-step print style, for debugging.
     void setStepObserver(std::function<void(const SimTK::State&)> observer) { stepObserver_ = std::move(observer); }
+    /// Called during run() with the state of each recorded row, after the recorder took it
+    /// and before `onRow` (e.g. to sample the poses for an animation, SceneRecorder).
+    void setRowObserver(std::function<void(const SimTK::State&)> observer) { rowObserver_ = std::move(observer); }
 
     const Recorder& recorder() const { return *recorder_; }
     const BuiltModel& model() const { return model_; }
@@ -103,6 +106,7 @@ private:
     std::string scenarioFile_;
     std::vector<bool> anatomicalSpring_;  // per spring: a ligament (true) or an environment restraint
     std::function<void(const SimTK::State&)> stepObserver_;
+    std::function<void(const SimTK::State&)> rowObserver_;
     bool settled_ = false;
     SimTK::MultibodySystem system_;
     SimTK::SimbodyMatterSubsystem matter_;

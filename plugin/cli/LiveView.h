@@ -1,0 +1,30 @@
+#pragma once
+/// @file LiveView: `hsm run --visualize`, the run shown as it is computed in Simbody's
+/// Visualizer (a separate program that needs an X display), bodies as spheres at their
+/// centres of mass and every element as a line through its nodes.
+
+#include <hsm/model/Builder.h>
+
+#include <SimTKsimbody.h>
+
+#include <memory>
+#include <string>
+
+namespace hsm::cli {
+
+/// Why the Visualizer cannot be shown here ("" if it can): no display, or no visualizer program.
+std::string liveViewUnavailableReason();
+
+class LiveView {
+public:
+    /// `slowMotion`: wall seconds per simulated second (e.g. 10: a 0.3 s run plays in 3 s).
+    LiveView(const SimTK::MultibodySystem& system, const BuiltModel& model, double slowMotion);
+    ~LiveView();
+    /// Draws `state` (paced to the slow-motion time).
+    void show(const SimTK::State& state);
+
+private:
+    std::unique_ptr<SimTK::Visualizer> viz_;
+};
+
+}  // namespace hsm::cli
