@@ -1,6 +1,8 @@
 #include "LiveView.h"
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <stdexcept>
 
 using namespace SimTK;
@@ -63,6 +65,7 @@ std::string liveViewUnavailableReason()
 }
 
 LiveView::LiveView(const MultibodySystem& system, const BuiltModel& model, double slowMotion)
+    : slowMotion_(slowMotion)
 {
     // Debian's Simbody looks for the debug program name in this configuration (SIMBODY-NOTES.md).
     setenv("SIMBODY_VISUALIZER_NAME", "simbody-visualizer", 0);
@@ -71,16 +74,54 @@ LiveView::LiveView(const MultibodySystem& system, const BuiltModel& model, doubl
     } catch (const std::exception& e) {
         throw std::runtime_error(std::string("cannot start Simbody's Visualizer: ") + e.what());
     }
+    // Simbody's default frame axes and labels on every body would hide the model's own lines; the
+    // flag only changes what is drawn (the matter subsystem is the Simulation's own, not const).
+    const_cast<SimbodyMatterSubsystem&>(system.getMatterSubsystem()).setShowDefaultGeometry(false);
     viz_->setShutdownWhenDestructed(true);
-    viz_->setMode(Visualizer::RealTime);
-    viz_->setRealTimeScale(1.0 / slowMotion);
+    // PassThrough, paced here: the camera is moved with each frame as it is sent (a frame
+    // controller that moves the camera deadlocks the Visualizer's drawing thread).
+    viz_->setMode(Visualizer::PassThrough);
     viz_->setBackgroundType(Visualizer::SolidColor);
+    viz_->setBackgroundColor(Vec3(0.12, 0.13, 0.16));  // dark: the ligaments are drawn white
+    viz_->setCameraClippingPlanes(0.01, 10);            // a neck seen from 0.8 m
     viz_->setSystemUpDirection(CoordinateDirection(ZAxis, -1));  // the model frame has z down (SAE J211)
     viz_->addDecorationGenerator(new ElementLines(system, model));  // the Visualizer owns it
+    // A sled carries the model out of a fixed camera's view: follow the body nearest the bodies'
+    // centroid at the start, seen from the right side (x forward to the right, z down).
+    if (model.numBodies() > 0) {
+        const State& s0 = system.getDefaultState();
+        system.realize(s0, Stage::Position);
+        Vec3 centroid(0);
+        for (int i = 0; i < model.numBodies(); ++i) centroid += model.body(i).getBodyOriginLocation(s0) / model.numBodies();
+        int nearest = 0;
+        for (int i = 1; i < model.numBodies(); ++i)
+            if ((model.body(i).getBodyOriginLocation(s0) - centroid).norm() <
+                (model.body(nearest).getBodyOriginLocation(s0) - centroid).norm())
+                nearest = i;
+        followed_ = &model.body(nearest);
+    }
 }
 
 LiveView::~LiveView() = default;
 
-void LiveView::show(const State& state) { viz_->report(state); }
+void LiveView::show(const State& state)
+{
+    // Sent when its slow-motion time has come, so that the run plays at one speed however long
+    // each row took to compute.
+    const auto now = std::chrono::steady_clock::now();
+    if (!started_) {
+        started_ = true;
+        wall0_ = now;
+        t0_ = state.getTime();
+    }
+    std::this_thread::sleep_until(wall0_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                               std::chrono::duration<double>((state.getTime() - t0_) * slowMotion_)));
+    if (followed_) {
+        // 0.8 m to the body's right, looking at it along -y with -z up: x forward points right.
+        const Rotation R_GC(Mat33(1, 0, 0, 0, 0, 1, 0, -1, 0), true);
+        viz_->setCameraTransform(Transform(R_GC, followed_->getBodyOriginLocation(state) + Vec3(0, 0.8, 0)));
+    }
+    viz_->report(state);
+}
 
 }  // namespace hsm::cli

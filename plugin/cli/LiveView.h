@@ -7,6 +7,7 @@
 
 #include <SimTKsimbody.h>
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,11 @@ public:
 
 private:
     std::unique_ptr<SimTK::Visualizer> viz_;
+    const SimTK::MobilizedBody* followed_ = nullptr;  // the camera stays beside it
+    double slowMotion_ = 1;
+    bool started_ = false;
+    std::chrono::steady_clock::time_point wall0_;
+    double t0_ = 0;
 };
 
 }  // namespace hsm::cli
