@@ -248,6 +248,7 @@ void BM_HcsmIntegrator(benchmark::State& st)
     const int kind = static_cast<int>(st.range(2));
     const double every = st.range(3) * 1e-6;  // 0: straight to the end
     const bool zInErrorNorm = st.range(4) != 0;  // 0: a diagnostic, the muscles' z's out of the error control
+    const bool interpolate = st.range(5) != 0;   // 1: report times by the integrator's interpolant
     // The settled state in this system's layout (the same system as midRun's: same scenario, same options).
     const State settled = settledSimulation(sc, true)->state();
     int steps = 0, evals = 0, failures = 0;
@@ -275,7 +276,7 @@ void BM_HcsmIntegrator(benchmark::State& st)
         if (!zInErrorNorm) s.updZWeights() = 0;
         integ.setAccuracy(accuracy);
         if (maxStep > 0) integ.setMaximumStepSize(maxStep);
-        integ.setAllowInterpolation(false);
+        integ.setAllowInterpolation(interpolate);
         integ.setReturnEveryInternalStep(true);
         TimeStepper ts(sim.system(), integ);
         ts.setReportAllSignificantStates(true);
@@ -302,13 +303,15 @@ void BM_HcsmIntegrator(benchmark::State& st)
     st.counters["max_step_ms"] = 1e3 * hMax;
 }
 BENCHMARK(BM_HcsmIntegrator)
-    ->ArgNames({"accuracy_e5", "max_step_us", "kind", "report_us", "z_weights"})
-    ->ArgsProduct({{10}, {0, 450}, {0}, {0, 500}, {1}})
-    ->Args({10, 0, 0, 0, 0})
-    ->Args({100, 0, 0, 0, 1})
-    ->Args({10, 0, 1, 0, 1})
-    ->Args({10, 0, 2, 0, 1})
-    ->Args({10, 0, 3, 0, 1})
+    ->ArgNames({"accuracy_e5", "max_step_us", "kind", "report_us", "z_weights", "interpolate"})
+    ->ArgsProduct({{10}, {0, 450}, {0}, {0, 500}, {1}, {0}})
+    ->ArgsProduct({{10}, {0}, {0}, {250, 1000, 5000, 50000}, {1}, {0}})
+    ->ArgsProduct({{10}, {0}, {0}, {250, 500, 5000}, {1}, {1}})
+    ->Args({10, 0, 0, 0, 0, 0})
+    ->Args({100, 0, 0, 0, 1, 0})
+    ->Args({10, 0, 1, 0, 1, 0})
+    ->Args({10, 0, 2, 0, 1, 0})
+    ->Args({10, 0, 3, 0, 1, 0})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -22,6 +22,21 @@ inline void activated(double x0, double xInf, double k, double c, double& x, dou
     dxdc = -(x0 - xInf) * k * d * d;
 }
 
+/// The elements of a state's z (or z-dot) vector of one subsystem. Simbody's element access
+/// (Vector::operator[]) is an out-of-line, checked call of ~30 instructions, and the muscle set
+/// reads or writes about a million z's per run; the subsystem's z's are a contiguous slice of
+/// the state's.
+const double* zData(const Vector& z)
+{
+    if (z.size() > 0 && !z.hasContiguousData()) throw std::logic_error("hsm: a subsystem's z's are not contiguous");
+    return z.size() > 0 ? z.getContiguousScalarData() : nullptr;
+}
+double* zData(Vector& z)
+{
+    if (z.size() > 0 && !z.hasContiguousData()) throw std::logic_error("hsm: a subsystem's z's are not contiguous");
+    return z.size() > 0 ? z.updContiguousScalarData() : nullptr;
+}
+
 }  // namespace
 
 ApterMuscleMaterial apterMaterial(const MuscleParams& p, double c)
@@ -161,7 +176,7 @@ public:
     {
         if (muscles_.empty()) return;
         kin_.fetch(state);
-        const Vector& z = state.getZ(ss_);
+        const double* z = zData(state.getZ(ss_));
         for (size_t i = 0; i < muscles_.size(); ++i) {
             // Every muscle's path, even a slack one's: realizeDynamics reads l and ldot from here.
             std::tie(l_[i], lDot_[i]) = geometry(i);
@@ -196,9 +211,9 @@ public:
     void realizeDynamics(const State& state) const override
     {
         if (muscles_.empty()) return;
-        Vector& zdot = state.updZDot(ss_);
+        double* zdot = zData(state.updZDot(ss_));
         const std::vector<double>& ctl = controls(state);
-        const Vector& z = state.getZ(ss_);
+        const double* z = zData(state.getZ(ss_));
         for (size_t i = 0; i < muscles_.size(); ++i) {
             if (hill(i)) {
                 zdot[z0_ + zFirst_[i]] = aDot_[i];
@@ -234,7 +249,7 @@ public:
         const auto [l, lDot] = geometry(i);
         if (hill(i)) return hillStatus(state, i, l, lDot);
         const double* ctl = controls(state).data() + kD * i;  // one look-up for the three controls
-        const Vector& z = state.getZ(ss_);
+        const double* z = zData(state.getZ(ss_));
         const Rates r = rates(state, z, i, l, lDot, ctl);
         MuscleStatus st;
         st.passive = ctl[0] != 0;
@@ -290,22 +305,22 @@ public:
     }
 
     /// The stress state (Apter); a Hill muscle has none: 0.
-    double stress(const State& s, size_t i) const { return stress(s.getZ(ss_), i); }
-    /// The same from this subsystem's z's (s.getZ(ss_)): getZ is a checked look-up, worth
+    double stress(const State& s, size_t i) const { return stress(zData(s.getZ(ss_)), i); }
+    /// The same from this subsystem's z's (zData(s.getZ(ss_))): getZ is a checked look-up, worth
     /// doing once per muscle rather than once per value.
-    double stress(const Vector& z, size_t i) const { return hill(i) ? 0.0 : z[z0_ + zFirst_[i]] * muscles_[i].sigmaRef; }
+    double stress(const double* z, size_t i) const { return hill(i) ? 0.0 : z[z0_ + zFirst_[i]] * muscles_[i].sigmaRef; }
     void setStress(State& s, size_t i, double sigma) const
     {
         if (hill(i)) throw std::invalid_argument("muscle '" + muscles_[i].name + "': a Hill muscle has no stress state");
         s.updZ(ss_)[z0_ + zFirst_[i]] = sigma / muscles_[i].sigmaRef;
     }
     /// c (Apter) or a (Hill).
-    double activator(const State& s, size_t i) const { return activator(s.getZ(ss_), i); }
-    double activator(const Vector& z, size_t i) const { return z[z0_ + zFirst_[i] + (hill(i) ? 0 : 1)]; }
+    double activator(const State& s, size_t i) const { return activator(zData(s.getZ(ss_)), i); }
+    double activator(const double* z, size_t i) const { return z[z0_ + zFirst_[i] + (hill(i) ? 0 : 1)]; }
     void setActivator(State& s, size_t i, double c) const { s.updZ(ss_)[z0_ + zFirst_[i] + (hill(i) ? 0 : 1)] = c; }
     /// The lagged strain; without a lag (latency 0) there is no state and nothing to set.
-    double sensed(const State& s, size_t i) const { return sensed(s.getZ(ss_), i); }
-    double sensed(const Vector& z, size_t i) const { return hasLag(i) ? z[z0_ + lagIndex(i)] : 0.0; }
+    double sensed(const State& s, size_t i) const { return sensed(zData(s.getZ(ss_)), i); }
+    double sensed(const double* z, size_t i) const { return hasLag(i) ? z[z0_ + lagIndex(i)] : 0.0; }
     void setSensed(State& s, size_t i, double eps) const
     {
         if (hasLag(i)) s.updZ(ss_)[z0_ + lagIndex(i)] = eps;
@@ -448,7 +463,7 @@ private:
         }
     }
 
-    double tension(const Vector& z, size_t i) const { return std::max(0.0, stress(z, i)) * muscles_[i].area; }
+    double tension(const double* z, size_t i) const { return std::max(0.0, stress(z, i)) * muscles_[i].area; }
 
     // Node offsets r_ (ground frame, from each body's origin), unit vectors e_
     // of the segments of muscle i; returns l and ldot.
@@ -478,9 +493,9 @@ private:
     }
 
     /// An Apter muscle's rates for its path length l and lengthening speed lDot; z: the
-    /// subsystem's z's (s.getZ(ss_)); ctl: its
+    /// subsystem's z's (zData(s.getZ(ss_))); ctl: its
     /// kD control values (passive flag, S_h, l_ref: control(state, i, k)).
-    Rates rates(const State& state, const Vector& z, size_t i, double l, double lDot, const double* ctl) const
+    Rates rates(const State& state, const double* z, size_t i, double l, double lDot, const double* ctl) const
     {
         const MuscleParams& p = muscles_[i];
         Rates r;

@@ -37,21 +37,31 @@ std::vector<LoadCellReading> LoadCellSet::read(const State& s) const
         F_G += one;
     }
     // Springs one by one: restraint springs of the environment share the set but are not
-    // part of the model, so they do not cross any anatomical cut.
+    // part of the model, so they do not cross any anatomical cut. Every tension from one
+    // statuses() call and each body's pose read once (Simbody's checked look-up costs as
+    // much as a spring): the same numbers as status(s, i) and findStationLocationInGround,
+    // which is X_GB * p_BS.
+    std::vector<CubicSpringStatus> status;
+    springs_.statuses(s, status);
+    std::vector<const Transform*> X_GB(nb, nullptr);
+    const auto pose = [&](MobilizedBodyIndex b) -> const Transform& {
+        if (!X_GB[b]) X_GB[b] = &matter_->getMobilizedBody(b).getBodyTransform(s);
+        return *X_GB[b];
+    };
     for (int i = 0; i < springs_.size(); ++i) {
         if (!countSpring_[i]) continue;
         const CubicSpringParams& p = springs_.params(i);
-        const double T = springs_.status(s, i).tension;
+        const double T = status[i].tension;
         if (T == 0) continue;
-        const MobilizedBody& A = matter_->getMobilizedBody(p.bodyA);
-        const MobilizedBody& B = matter_->getMobilizedBody(p.bodyB);
-        const Vec3 p_GA = A.findStationLocationInGround(s, p.p_AS), p_GB = B.findStationLocationInGround(s, p.p_BS);
+        const Transform& X_GA = pose(p.bodyA);
+        const Transform& X_GB_ = pose(p.bodyB);
+        const Vec3 p_GA = X_GA * p.p_AS, p_GB = X_GB_ * p.p_BS;
         const Vec3 r = p_GB - p_GA;
         const double L = r.norm();
         if (L == 0) continue;  // no direction, and a zero-length spring has no tension worth a cut
         const Vec3 fA = (T / L) * r;  // tension pulls end A towards B
-        F_G[p.bodyA] += SpatialVec((p_GA - A.getBodyOriginLocation(s)) % fA, fA);
-        F_G[p.bodyB] += SpatialVec((p_GB - B.getBodyOriginLocation(s)) % (-fA), -fA);
+        F_G[p.bodyA] += SpatialVec((p_GA - X_GA.p()) % fA, fA);
+        F_G[p.bodyB] += SpatialVec((p_GB - X_GB_.p()) % (-fA), -fA);
     }
     for (size_t c = 0; c < cells_.size(); ++c) {
         const LoadCellParams& cell = cells_[c];

@@ -92,6 +92,46 @@ void addGroup(std::vector<Channel>& out, std::function<Status(const State&)> sta
     }
 }
 
+/// One channel of a set-wide group: element `element`'s member.
+template <class Status>
+struct SetMember {
+    int element;
+    Member<Status> m;
+};
+
+/// Appends the members, channels of any of a set's elements, as channels sharing one group: a
+/// row calls the set's `statuses` once (each body read once, not once per element) and reads
+/// every member from its element's status; each channel's own `value` calls `status` for its
+/// element and reads the same member with the same function. The sets guarantee that
+/// statuses() gives status()'s bits for every element (tests/unit/test_set_statuses.cpp).
+template <class Status>
+void addSetGroup(std::vector<Channel>& out, std::function<void(const State&, std::vector<Status>&)> statuses,
+                 std::function<Status(const State&, int)> status, std::vector<SetMember<Status>> members)
+{
+    if (members.empty()) return;
+    auto group = std::make_shared<ChannelGroup>();
+    group->size = static_cast<int>(members.size());
+    std::vector<int> elements;
+    std::vector<std::function<double(const Status&)>> gets;
+    for (const auto& sm : members) {
+        group->stage = std::max(group->stage, sm.m.stage);
+        elements.push_back(sm.element);
+        gets.push_back(sm.m.get);
+    }
+    // The statuses live from row to row: one allocation for the run, not one per row.
+    auto buffer = std::make_shared<std::vector<Status>>();
+    group->fill = [statuses, elements, gets, buffer](const State& s, double* values) {
+        statuses(s, *buffer);
+        for (size_t k = 0; k < gets.size(); ++k) values[k] = gets[k]((*buffer)[elements[k]]);
+    };
+    for (size_t k = 0; k < members.size(); ++k) {
+        Member<Status>& m = members[k].m;
+        out.push_back({std::move(m.name), m.quantity, std::move(m.description), m.stage,
+                       [status, i = members[k].element, get = m.get](const State& s) { return get(status(s, i)); },
+                       group, static_cast<int>(k)});
+    }
+}
+
 }  // namespace
 
 std::vector<Channel> makeChannels(const BuiltModel& model, const std::vector<OutputRequest>& requests)
@@ -115,6 +155,7 @@ std::vector<Channel> makeChannels(const BuiltModel& model, const std::vector<Out
     for (const std::string& name : model.frameNames())
         kinematics(ElementKind::Frame, name, &model.frame(name), "frame " + name + " (its origin)");
     const CubicSpringSet* springs = &model.springs();
+    std::vector<SetMember<CubicSpringStatus>> springMembers;
     for (int i = 0; i < springs->size(); ++i) {
         const std::string& name = springs->params(i).name;
         std::vector<Member<CubicSpringStatus>> members;
@@ -124,9 +165,13 @@ std::vector<Channel> makeChannels(const BuiltModel& model, const std::vector<Out
         if (wanted(requests, ElementKind::Spring, name, "length"))
             members.push_back({name + ".length", Quantity::Length, name + " distance between its ends", Stage::Position,
                                [](const CubicSpringStatus& st) { return st.length; }});
-        addGroup<CubicSpringStatus>(out, [springs, i](const State& s) { return springs->status(s, i); }, std::move(members));
+        for (auto& m : members) springMembers.push_back({i, std::move(m)});
     }
+    addSetGroup<CubicSpringStatus>(
+        out, [springs](const State& s, std::vector<CubicSpringStatus>& st) { springs->statuses(s, st); },
+        [springs](const State& s, int i) { return springs->status(s, i); }, std::move(springMembers));
     const DiscBeamSet* discs = &model.discs();
+    std::vector<SetMember<DiscBeamStatus>> discMembers;
     for (int i = 0; i < discs->size(); ++i) {
         const std::string& name = discs->params(i).name;
         std::vector<Member<DiscBeamStatus>> members;
@@ -166,8 +211,11 @@ std::vector<Channel> makeChannels(const BuiltModel& model, const std::vector<Out
         if (wanted(requests, ElementKind::Disc, name, "axial_strain"))
             members.push_back({name + ".axial_strain", Quantity::Dimensionless, name + " axial strain (l - l0) / l0",
                                Stage::Position, [](const DiscBeamStatus& st) { return st.axialStrain; }});
-        addGroup<DiscBeamStatus>(out, [discs, i](const State& s) { return discs->status(s, i); }, std::move(members));
+        for (auto& m : members) discMembers.push_back({i, std::move(m)});
     }
+    addSetGroup<DiscBeamStatus>(
+        out, [discs](const State& s, std::vector<DiscBeamStatus>& st) { discs->statuses(s, st); },
+        [discs](const State& s, int i) { return discs->status(s, i); }, std::move(discMembers));
     const HydrodynamicFacetSet* facets = &model.facets();
     for (int i = 0; i < facets->size(); ++i) {
         const std::string& name = facets->params(i).name;
@@ -184,6 +232,7 @@ std::vector<Channel> makeChannels(const BuiltModel& model, const std::vector<Out
                                           std::move(members));
     }
     const MuscleSet* muscles = &model.muscles();
+    std::vector<SetMember<MuscleStatus>> muscleMembers;
     for (int i = 0; i < muscles->size(); ++i) {
         const std::string& name = muscles->params(i).name;
         std::vector<Member<MuscleStatus>> members;
@@ -206,8 +255,11 @@ std::vector<Channel> makeChannels(const BuiltModel& model, const std::vector<Out
         scalar("strain_rate", Quantity::Rate, "strain rate", &hsm::MuscleStatus::strainRate);
         scalar("force", Quantity::Force, "tension", &hsm::MuscleStatus::force);
         scalar("length", Quantity::Length, "path length", &hsm::MuscleStatus::length);
-        addGroup<MuscleStatus>(out, [muscles, i](const State& s) { return muscles->status(s, i); }, std::move(members));
+        for (auto& m : members) muscleMembers.push_back({i, std::move(m)});
     }
+    addSetGroup<MuscleStatus>(
+        out, [muscles](const State& s, std::vector<MuscleStatus>& st) { muscles->statuses(s, st); },
+        [muscles](const State& s, int i) { return muscles->status(s, i); }, std::move(muscleMembers));
     const PlaneContactSet* planes = &model.planes();
     for (int i = 0; i < planes->size(); ++i) {
         const std::string& name = planes->params(i).name;

@@ -14,9 +14,10 @@
 
 namespace hsm {
 
-/// Channels computed together in one pass: those of one element (from one call of
-/// its set's status()) or one body quantity (one Vec3). A recorded row fills each
-/// group once, so an element with seven channels is evaluated once per row, not seven times.
+/// Channels computed together in one pass: those of every spring, disc or muscle (from one
+/// call of the set's statuses(), which reads each body once), of one facet (its status()) or
+/// of one body quantity (one Vec3). A recorded row fills each group once, so an element with
+/// seven channels is evaluated once per row, not seven times.
 struct ChannelGroup {
     SimTK::Stage stage = SimTK::Stage::Position;  ///< stage the values need
     int size = 0;                                 ///< number of values
