@@ -30,6 +30,12 @@ constexpr long double kPow10[] = {1e0L, 1e1L, 1e2L, 1e3L, 1e4L, 1e5L, 1e6L, 1e7L
                                   1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L, 1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L,
                                   1e26L, 1e27L};
 
+// 10^0 .. 10^16 as integers.
+constexpr std::uint64_t kPow10Int[] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
+                                       100000000ull, 1000000000ull, 10000000000ull, 100000000000ull,
+                                       1000000000000ull, 10000000000000ull, 100000000000000ull,
+                                       1000000000000000ull, 10000000000000000ull};
+
 /// |x| * 10^k, k in [-27, 27], with one rounding to a 64-bit mantissa.
 inline long double scaled(double ax, int k)
 {
@@ -44,7 +50,12 @@ std::size_t formatNumberTo(char (&buf)[kMaxNumberChars], double x, int significa
     // rounded to an integer of P digits, unless M lies so near a half-integer that the
     // rounding error of M could decide it, or x is outside the range the exact powers of
     // ten cover; then to_chars decides.
-    constexpr bool kWideLongDouble = std::numeric_limits<long double>::digits >= 64;
+    // x87's 80-bit format, whose low 8 bytes (little-endian) are the significand: read below.
+#if defined(__x86_64__) || defined(__i386__)
+    constexpr bool kWideLongDouble = std::numeric_limits<long double>::digits == 64;
+#else
+    constexpr bool kWideLongDouble = false;
+#endif
     const int P = significant == 0 ? 1 : significant;
     const double ax = std::fabs(x);
     if (!kWideLongDouble || P > 15 || !(ax >= 1e-12 && ax < 1e26)) return printfStyle(buf, x, significant);
@@ -57,13 +68,27 @@ std::size_t formatNumberTo(char (&buf)[kMaxNumberChars], double x, int significa
     long double M = scaled(ax, P - 1 - X);
     if (M >= kPow10[P]) M = scaled(ax, P - 1 - ++X);
     // M has relative error <= 2^-64 (the power is exact, one rounding); the margin is 16x that.
-    const std::uint64_t whole = static_cast<std::uint64_t>(M);  // floor: 0 < M < 2^63
-    const long double frac = M - static_cast<long double>(whole);
+    // floor(M), 0 < M < 10^16 < 2^63, without converting a long double to an integer: that
+    // conversion truncates, so x87 code switches the rounding mode (fldcw) around a fistp
+    // whose result is reloaded from memory, a stall that made this function twice as slow as
+    // its instruction count (perf, the NBDL run). Adding 2^63 rounds M to the nearest integer
+    // R in the default rounding mode (the spacing of long doubles in [2^63, 2^64) is 1), and
+    // the sum's 64-bit significand, the low 8 bytes of the x87 format, is 2^63 + R.
+    const long double big = M + 0x1p63L;
+    std::uint64_t whole;
+    std::memcpy(&whole, &big, sizeof whole);
+    whole -= std::uint64_t{1} << 63;
+    long double R = big - 0x1p63L;  // R, exactly
+    if (R > M) {                    // R = floor(M) + 1
+        R -= 1;
+        --whole;
+    }
+    const long double frac = M - R;
     const long double fromHalf = frac - 0.5L;
     const long double margin = kPow10[P] * 8.7e-19L;
     if (fromHalf <= margin && fromHalf >= -margin) return printfStyle(buf, x, significant);
     std::uint64_t m = whole + (fromHalf > 0 ? 1 : 0);
-    const std::uint64_t top = static_cast<std::uint64_t>(kPow10[P]);
+    const std::uint64_t top = kPow10Int[P];
     if (m >= top) {  // 9.99..95 rounded into the next decade
         m /= 10;
         ++X;

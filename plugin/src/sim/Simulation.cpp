@@ -81,7 +81,12 @@ std::unique_ptr<Integrator> Simulation::makeIntegrator()
     if (spec_.max_step) in->setMaximumStepSize(*spec_.max_step);
     if (spec_.min_step) in->setMinimumStepSize(*spec_.min_step);
     // Step exactly to each print time rather than interpolating: the rows are
-    // then integrator solutions at the stated accuracy.
+    // then integrator solutions at the stated accuracy. (TimeStepper::stepTo(t) also
+    // hands t to the integrator as an event time, which it never steps past, so this
+    // matters only to a caller that drives the integrator itself.) Interpolating would not
+    // be cheaper for the HCSM: each interpolated row still needs its own realisation to
+    // Acceleration for the recorder, which costs more than the steps that exact stops add
+    // (docs/performance.md, "The print interval and the steps").
     in->setAllowInterpolation(false);
     if (stepObserver_) in->setReturnEveryInternalStep(true);  // read at initialize()
     return in;
