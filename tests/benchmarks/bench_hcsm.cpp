@@ -25,7 +25,9 @@
 ///                                  (0: none), kind (0 RK Merson, 1 RK Feldberg, 2 RK3, 3 CPodes BDF),
 ///                                  report_us (stop exactly every so often, as the print interval
 ///                                  does; 0: only at the end), z_weights (0: a diagnostic only,
-///                                  the muscles' z's left out of the error norm)
+///                                  the muscles' z's left out of the error norm), interpolate
+///                                  (1: the integrator steps past report times and reports
+///                                  them by its interpolant; 0: it stops exactly at each)
 ///
 ///   ./build/tests/benchmarks/bench_hcsm --benchmark_filter=Nbdl
 ///
@@ -248,7 +250,7 @@ void BM_HcsmIntegrator(benchmark::State& st)
     const int kind = static_cast<int>(st.range(2));
     const double every = st.range(3) * 1e-6;  // 0: straight to the end
     const bool zInErrorNorm = st.range(4) != 0;  // 0: a diagnostic, the muscles' z's out of the error control
-    const bool interpolate = st.range(5) != 0;   // 1: report times by the integrator's interpolant
+    const bool interpolate = st.range(5) != 0;   // 1: report times by the integrator's interpolant (Integrator::stepTo)
     // The settled state in this system's layout (the same system as midRun's: same scenario, same options).
     const State settled = settledSimulation(sc, true)->state();
     int steps = 0, evals = 0, failures = 0;
@@ -285,7 +287,11 @@ void BM_HcsmIntegrator(benchmark::State& st)
         st.ResumeTiming();
         for (long k = 1; ts.getTime() < sc.simulation.end * (1 - 1e-12);) {
             const double target = every > 0 ? std::min(sc.simulation.start + k * every, sc.simulation.end) : sc.simulation.end;
-            if (ts.stepTo(target) == Integrator::ReachedReportTime) ++k;
+            // A TimeStepper passes its report time to the integrator as a scheduled event
+            // time as well, which the integrator never steps past: with it, allowing
+            // interpolation changes nothing. Interpolated reports need the integrator itself.
+            const auto status = interpolate ? integ.stepTo(target, sc.simulation.end) : ts.stepTo(target);
+            if (status == Integrator::ReachedReportTime) ++k;
             const double h = integ.getPreviousStepSizeTaken();
             hMin = std::min(hMin, h);
             hMax = std::max(hMax, h);
