@@ -14,9 +14,10 @@ BUILD_DIR="${BUILD_DIR:-build}"
 packages=(libsimbody-dev libeigen3-dev libtinyxml2-dev libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
           cmake make g++)
 # The run report (docs/report.md): Node.js and npm bundle its page from report/ (three.js, uPlot, from
-# the npm registry); the test suite opens reports in headless Chromium. A Node.js that did not come
+# the npm registry); the test suite opens reports in headless Chromium, and shows a run in
+# Simbody's Visualizer under a virtual X display (Xvfb). A Node.js that did not come
 # from Debian (NodeSource's package bundles npm) is used as it is: asking apt for npm would fight it.
-packages+=(chromium)
+packages+=(chromium xvfb xauth)
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   packages+=(nodejs npm)
 fi

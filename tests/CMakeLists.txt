@@ -66,3 +66,13 @@ if(HSM_HAVE_REPORT_TEMPLATE)
     set_tests_properties(report_page_hcsm_nbdl_run PROPERTIES TIMEOUT 300)
   endif()
 endif()
+
+# `hsm run --visualize` under a virtual X display: Simbody's Visualizer starts, every row is drawn,
+# and the results are byte for byte those of the same run without it.
+find_program(HSM_XVFB_RUN xvfb-run)
+if(HSM_XVFB_RUN)
+  set(lv ${CMAKE_CURRENT_BINARY_DIR}/live-view)
+  add_test(NAME live_view_leaves_the_results_unchanged
+           COMMAND sh -c "rm -rf ${lv} && ${HSM_XVFB_RUN} -a $<TARGET_FILE:hsm_cli> run ${PROJECT_SOURCE_DIR}/examples/scenarios/spring_pair_drop.xml -o ${lv}/shown --visualize --slow-motion 0.1 -q && $<TARGET_FILE:hsm_cli> run ${PROJECT_SOURCE_DIR}/examples/scenarios/spring_pair_drop.xml -o ${lv}/plain -q && cmp ${lv}/shown/results.csv ${lv}/plain/results.csv")
+  set_tests_properties(live_view_leaves_the_results_unchanged PROPERTIES TIMEOUT 120)
+endif()

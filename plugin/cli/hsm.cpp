@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -206,10 +207,17 @@ int runCommand(const std::string& simFile, std::string outDir, const RunOptions&
     std::ofstream out(partial);
     hsm::writeResultsHeader(out, sim.recorder());
     hsm::cli::Progress progress;
+    auto lastFlush = std::chrono::steady_clock::now();
     const double start = sc.simulation.start, span = sc.simulation.end - sc.simulation.start;
     const hsm::RunResult res = sim.run([&](const hsm::Recorder& rec) {
         hsm::writeResultsRow(out, rec, rec.numRows() - 1, units);
-        out.flush();
+        // Flushed a few times a second, not at every row (a system call per row was ~10 % of a
+        // 0.3 s HCSM run): a run that crashes still leaves nearly all of its rows.
+        const auto now = std::chrono::steady_clock::now();
+        if (now - lastFlush > std::chrono::milliseconds(200)) {
+            out.flush();
+            lastFlush = now;
+        }
         for (const hsm::LimitRecord* r : limits->update(rec)) {  // spec 7.2: report, and go on
             log.warning(hsm::LimitMonitor::describe(*r, rec));
             ++crossings;

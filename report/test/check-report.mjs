@@ -174,7 +174,9 @@ try {
     const speed = +document.getElementById('speed').value;
     h.play();
     const t0 = performance.now();
+    // At least 1.2 s, and until the first frame change (a loaded machine may render slowly), at most 20 s.
     await new Promise((r) => setTimeout(r, 1200));
+    while (h.frameIndex() === 0 && performance.now() - t0 < 20000) await new Promise((r) => setTimeout(r, 100));
     h.pause();
     const wall = (performance.now() - t0) / 1000;
     const f1 = h.frameIndex(), t1 = h.time();
