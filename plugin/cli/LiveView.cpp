@@ -1,7 +1,13 @@
 #include "LiveView.h"
 
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <unistd.h>
 #include <thread>
 #include <stdexcept>
 
@@ -102,7 +108,31 @@ LiveView::LiveView(const MultibodySystem& system, const BuiltModel& model, doubl
     }
 }
 
-LiveView::~LiveView() = default;
+LiveView::~LiveView()
+{
+    // The Visualizer program would otherwise outlive hsm (setShutdownWhenDestructed is not enough
+    // in Simbody 3.7: the window stays).
+    viz_->shutdown();
+    // ... nor is shutdown(): the program ignores it under some X servers. End our own child
+    // Visualizer processes after a moment's grace.
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+        std::ifstream stat(e.path() / "stat");
+        std::string pid, comm, state;
+        long ppid = 0;
+        if (!(stat >> pid >> comm >> state >> ppid)) continue;
+        if (ppid == static_cast<long>(getpid()) && comm.find("simbody-visual") != std::string::npos)
+            kill(static_cast<pid_t>(std::stol(pid)), SIGTERM);
+    }
+}
+
+void LiveView::holdIfInteractive(std::ostream& out) const
+{
+    if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) return;
+    out << "hsm: the Visualizer shows the last frame; press Enter to close it\n" << std::flush;
+    std::string line;
+    std::getline(std::cin, line);
+}
 
 void LiveView::show(const State& state)
 {

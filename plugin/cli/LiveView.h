@@ -8,6 +8,7 @@
 #include <SimTKsimbody.h>
 
 #include <chrono>
+#include <iosfwd>
 #include <memory>
 #include <string>
 
@@ -23,6 +24,9 @@ public:
     ~LiveView();
     /// Draws `state` (paced to the slow-motion time).
     void show(const SimTK::State& state);
+    /// On a terminal, keeps the window until the user presses Enter (saying so on `out`);
+    /// otherwise returns at once. The window closes when the LiveView is destroyed.
+    void holdIfInteractive(std::ostream& out) const;
 
 private:
     std::unique_ptr<SimTK::Visualizer> viz_;

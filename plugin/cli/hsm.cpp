@@ -280,6 +280,7 @@ int runCommand(const std::string& simFile, std::string outDir, const RunOptions&
                   res.wallSeconds);
     // The report shows the log, so it is written last; a partial run's report says it is partial.
     const auto report = [&]() {
+        if (live) live->holdIfInteractive(std::cout);
         if (!opt.report) return kOk;
         logFile.flush();
         const int rc = hsm::cli::reportCommand(outDir, "", reportTemplate, hsm::ReportOptions().maxPlotPoints, quiet);
