@@ -47,7 +47,9 @@ fi
 # they were installed from this very lock file).
 if ! cmp -s report/package-lock.json report/node_modules/.hsm-installed-lock.json 2>/dev/null; then
   echo "setup.sh: installing the report page's npm packages (report/package-lock.json)"
-  (cd report && npm ci --no-audit --no-fund && cp package-lock.json node_modules/.hsm-installed-lock.json)
+  # No install scripts: esbuild's only fetches the platform binary that npm already installs as
+  # its optional dependency, and nothing else needs one.
+  (cd report && npm ci --ignore-scripts --no-audit --no-fund && cp package-lock.json node_modules/.hsm-installed-lock.json)
 fi
 
 # Release = -O2/-O3; the top-level CMakeLists strips -DNDEBUG (Debian's
