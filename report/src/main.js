@@ -110,10 +110,13 @@ function init() {
   const plots = new PlotManager($('plot-list'), data, player);
   buildTree($('tree'), data.channels, (name, newPlot) => plots.addChannel(name, newPlot));
   $('new-plot').onclick = () => plots.addPlot([]);
-  // Open the first body position channel so the page shows a plot at once.
+  // Open plots at once: one per corridor the scenario names (what the run is compared with),
+  // else the first body position channel.
+  const withCorridor = data.corridors.map((c) => c.channel).filter((n) => data.channels.some((c) => c.name === n));
   const first = data.channels.find((c) => c.kind === 'body' && /\.position\.[xyz]$/.test(c.name)) || data.channels.find((c) => c.kind !== 'time' && c.name !== 'time');
   lap('channel tree');
-  if (first) plots.addPlot([first.name]);
+  if (withCorridor.length) for (const n of withCorridor) plots.addPlot([n]);
+  else if (first) plots.addPlot([first.name]);
   player.setFrame(0);
   lap('first plot and frame');
 
