@@ -1,6 +1,7 @@
 // `hsm import` and `hsm run` on an HSM-PC input.txt: the hand-made hanging-mass example
 // (tests/data/legacy/hanging_mass) converts to XML that loads to the same model, and runs with the
-// closed-form motion of an undamped mass on a spring under gravity.
+// closed-form motion of an undamped mass on a spring under gravity; a block on a floor plane that a
+// forcing function lifts (tests/data/legacy/plane_lift) follows it as the closed form says.
 
 #include "CliTestSupport.h"
 
@@ -27,6 +28,33 @@ fs::path scratch(const std::string& name)
     const fs::path p = fs::temp_directory_path() / ("hsm_cli_import_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(p);
     return p;
+}
+
+/// results.csv as its header's column names and its rows of numbers.
+struct Results {
+    std::vector<std::string> cols;
+    std::vector<std::vector<double>> rows;
+    int col(const std::string& name) const
+    {
+        for (size_t i = 0; i < cols.size(); ++i)
+            if (cols[i] == name) return static_cast<int>(i);
+        ADD_FAILURE() << "no column " << name;
+        return 0;
+    }
+};
+
+Results readResults(const fs::path& file)
+{
+    Results r;
+    std::istringstream csv(slurp(file));
+    std::string line, c;
+    std::getline(csv, line);
+    for (std::istringstream h(line); std::getline(h, c, ',');) r.cols.push_back(c);
+    while (std::getline(csv, line)) {
+        r.rows.emplace_back();
+        for (std::istringstream row(line); std::getline(row, c, ',');) r.rows.back().push_back(std::stod(c));
+    }
+    return r;
 }
 
 TEST(CliImport, WritesXmlThatLoadsToTheLegacyModel)
@@ -112,6 +140,71 @@ TEST(CliImport, RunningInputTxtGivesTheMassOnASpring)
         ++rows;
     }
     EXPECT_EQ(rows, 41);  // 0 to 0.2 s every 0.005 s
+    fs::remove_all(dir);
+}
+
+TEST(CliImport, ABlockOnAFloorAcceleratedUpwardsFollowsIt)
+{
+    // tests/data/legacy/plane_lift: a 1 kg block stands on a floor plane (k = 10000 N/m, c = 200 N s/m,
+    // critical: c = 2 sqrt(k m)) that accelerates upwards (-z) at a = 1 g from rest at t = 0. With the
+    // penetration x of the block's foot, m x'' = m (g + a) - k x - c x', x(0) = x'(0) = 0, so
+    //   x(t) = x_s (1 - (1 + w t) e^(-w t)),  x_s = m (g + a) / k,  w = sqrt(k / m) = 100 rad/s,
+    // the floor's corner p1 is at z = 0.1 - a t^2 / 2 and the block's centre at z = 0.05 - a t^2 / 2 + x(t).
+    const std::string input = std::string(HSM_SOURCE_DIR) + "/tests/data/legacy/plane_lift/input.txt";
+    const fs::path dir = scratch("plane");
+    ASSERT_EQ(hsmCli("run " + input + " -q -o " + dir.string(), dir.string() + ".log"), 0) << slurp(dir.string() + ".log");
+    const Results res = readResults(dir / "results.csv");
+    const int iz = res.col("Block.position.z"), iv = res.col("Block.velocity.z"), ip = res.col("Floor.position.z");
+    const double m = 1, k = 10000, g = 9.80665, a = 9.80665, w = std::sqrt(k / m), xs = m * (g + a) / k;
+    int rows = 0;
+    double lastT = 0, lastGap = 0;
+    for (const auto& v : res.rows) {
+        const double t = v[0], e = std::exp(-w * t);
+        const double x = xs * (1 - (1 + w * t) * e), xdot = xs * w * w * t * e;
+        EXPECT_NEAR(v[ip], 0.1 - a * t * t / 2, 1e-12) << "t = " << t;
+        EXPECT_NEAR(v[iz], 0.05 - a * t * t / 2 + x, 1e-7) << "t = " << t;
+        EXPECT_NEAR(v[iv], -a * t + xdot, 1e-5) << "t = " << t;
+        ++rows;
+        lastT = t;
+        lastGap = v[iz] + 0.05 - v[ip];  // the foot's depth in the floor
+    }
+    EXPECT_EQ(rows, 31);  // 0 to 0.3 s every 0.01 s
+    // By the end (w t = 30) the block rides the floor at the depth that carries it at g + a: 1.96133 mm.
+    EXPECT_EQ(lastT, 0.3);
+    EXPECT_NEAR(lastGap, 2 * 9.80665 / 10000, 1e-8);
+    fs::remove_all(dir);
+}
+
+TEST(CliImport, AppendixDNodeFunctionPushesAFallingBodySideways)
+{
+    // The report's forcing-function file verbatim (its NODE function: 50 m/s^2 along y for 0.09 s on
+    // body 9's primary node), with a body 9 that starts moving at (0.3, 0.5, 0) m/s and falls under
+    // gravity; the report's Plane 1 for its PLANE function passes by (the body has no node it could hit).
+    // Along y the node motion integrates from the body's 0.5 m/s: y = 0.5 t + 25 t^2 up to 0.09 s,
+    // then 5 m/s on; x and z are free: x = 1 + 0.3 t, z = g t^2 / 2.
+    const fs::path dir = scratch("node");
+    fs::create_directories(dir);
+    std::ofstream(dir / "input.txt") << "Ending Time (sec): 0.1\nPrint Interval (sec): 0.005\nTolerance for Integrator: 1.0e-8\n"
+                                        "Element file name: elem.txt\nEnvironment file name: env.txt\n"
+                                        "Forcing function file name: ff9lat.txt\nGravity: 1.0\nDirection Vector: 0.0, 0.0, -1.0\n"
+                                        "Rigid Body Output: 1, Position, *\n";
+    std::ofstream(dir / "elem.txt") << "RIGID BODY 9\nName T1\nMass 1.5\nInertia 0.01 0.01 0.01\nPosition 1 0 0\nVelocity 0.3 0.5 0\n";
+    std::ofstream(dir / "env.txt") << "Plane 1\nName Plane 1\nPnt1 -.1 10 -10\nPnt2 -.1 10 10\nPnt3 -.1 -10 0\nStiffness 500.0 50.0\n";
+    fs::copy_file(std::string(HSM_SOURCE_DIR) + "/tests/data/legacy/appendix_d/ff9lat.txt", dir / "ff9lat.txt");
+    const fs::path out = dir / "out";
+    ASSERT_EQ(hsmCli("run " + (dir / "input.txt").string() + " -q -o " + out.string(), dir / "cli.log"), 0) << slurp(dir / "cli.log");
+    const Results res = readResults(out / "results.csv");
+    const int ix = res.col("T1.position.x"), iy = res.col("T1.position.y"), iz = res.col("T1.position.z");
+    const double g = 9.80665;
+    for (const auto& v : res.rows) {
+        const double t = v[0];
+        const double y = t <= 0.09 ? 0.5 * t + 25 * t * t : 0.5 * t + 25 * 0.09 * 0.09 + 4.5 * (t - 0.09);
+        EXPECT_NEAR(v[ix], 1 + 0.3 * t, 1e-8) << "t = " << t;
+        EXPECT_NEAR(v[iy], y, 1e-8) << "t = " << t;
+        EXPECT_NEAR(v[iz], g * t * t / 2, 1e-8) << "t = " << t;
+    }
+    EXPECT_EQ(res.rows.size(), 21u);
+    EXPECT_NEAR(res.rows.back()[iy], 0.2975, 1e-8);  // 0.05 + 0.2025 + 0.045
     fs::remove_all(dir);
 }
 

@@ -60,7 +60,7 @@ const char* kSpring26 =
     "Endpoints RB,5,12 RB,4,12 ! body, node combinations\n"
     "Damping 0.1\n";
 
-TEST(LegacyReader, AppendixDExampleReadsTheHeadAndReportsWhatIsNotSupportedYet)
+TEST(LegacyReader, AppendixDExampleReadsTheHeadThePlaneAndItsForcingAndReportsWhatIsNotSupportedYet)
 {
     hsm::Diagnostics d;
     const std::string in = kData + "appendix_d/input.txt";
@@ -77,9 +77,7 @@ TEST(LegacyReader, AppendixDExampleReadsTheHeadAndReportsWhatIsNotSupportedYet)
         e + ":35: error: DISC 3: disc elements are not supported yet by the legacy reader (write it as XML by hand: docs/legacy-files.md)\n" +
         e + ":42: error: HYDRODYNAMIC 6: hydrodynamic elements are not supported yet by the legacy reader (write it as XML by hand: docs/legacy-files.md)\n" +
         v + ":3: error: CONSTRAINT 1: Applied to Rigid Body: there is no RIGID BODY 9 in the element file\n" +
-        v + ":6: error: PLANE 1: contact planes are not supported yet by the legacy reader (write it as a <plane>: docs/legacy-files.md)\n" +
-        f + ":2: error: PLANE: forcing functions are not supported yet by the legacy reader (write it as a <frame> or <node_motion> with a <forcing>: docs/legacy-files.md)\n" +
-        f + ":20: error: NODE: forcing functions are not supported yet by the legacy reader (write it as a <frame> or <node_motion> with a <forcing>: docs/legacy-files.md)\n" +
+        f + ":22: error: NODE: Element: RIGID BODY 9 is not in the element file\n" +
         in + ":39: error: Muscle Output: selecting muscle elements by number is not supported yet: the legacy reader does not read them yet\n";
     EXPECT_EQ(d.format(), expected);
 
@@ -128,6 +126,200 @@ TEST(LegacyReader, AppendixDExampleReadsTheHeadAndReportsWhatIsNotSupportedYet)
     EXPECT_EQ(b.nodes[1].position, (hsm::Vec3d{-0.01, 0.015, 0.052}));
     EXPECT_EQ(b.nodes[1].loc.line, 12);
     EXPECT_TRUE(sc.model.springs.empty());
+
+    // Plane 1, every number: Stiffness 500.0 50.0 is spec 4.3.1's k1 (N/m) and k2 (N s/m).
+    ASSERT_EQ(sc.model.planes.size(), 1u);
+    const hsm::PlaneSpec& p = sc.model.planes[0];
+    EXPECT_EQ(p.name, "Plane 1");
+    EXPECT_EQ(p.p1, (hsm::Vec3d{-0.1, 10, -10}));
+    EXPECT_EQ(p.p2, (hsm::Vec3d{-0.1, 10, 10}));
+    EXPECT_EQ(p.p3, (hsm::Vec3d{-0.1, -10, 0}));
+    EXPECT_EQ(p.stiffness, 500.0);
+    EXPECT_EQ(p.damping, 50.0);
+    EXPECT_EQ(p.onset, 0.0);
+    EXPECT_EQ(p.friction, 0.0);
+    EXPECT_EQ(p.frame, "Plane 1");
+    EXPECT_EQ(p.loc.file, v);
+    EXPECT_EQ(p.loc.line, 6);
+    // FF1 moves it: its frame is named after the plane, along Direction 1 0 0 (the plane's normal,
+    // (p2 - p1) x (p3 - p1) = (400, 0, 0)), from rest; the function as written.
+    ASSERT_EQ(sc.model.frames.size(), 1u);
+    const hsm::FrameSpec& fr = sc.model.frames[0];
+    EXPECT_EQ(fr.name, "Plane 1");
+    EXPECT_EQ(fr.direction, (hsm::Vec3d{1, 0, 0}));
+    EXPECT_EQ(fr.velocity, 0.0);
+    EXPECT_TRUE(fr.nodes.empty());
+    EXPECT_TRUE(fr.translations.empty());
+    EXPECT_FALSE(fr.rotation);
+    ASSERT_TRUE(fr.forcing);
+    const hsm::ForcingSpec& ff = *fr.forcing;
+    EXPECT_EQ(ff.shape, "triangular");
+    EXPECT_EQ(ff.type, "acceleration");
+    EXPECT_EQ(ff.begin, 0.0);
+    EXPECT_TRUE(ff.hasEnd);
+    EXPECT_EQ(ff.end, 0.1);
+    EXPECT_TRUE(ff.hasPeak);
+    EXPECT_EQ(ff.peak, 0.05);
+    EXPECT_EQ(ff.offset, 70.0);
+    EXPECT_EQ(ff.amplitude, 0.0);
+    EXPECT_TRUE(ff.table.empty());
+    EXPECT_EQ(ff.loc.file, f);
+    EXPECT_EQ(ff.loc.line, 2);
+    EXPECT_TRUE(sc.model.node_motions.empty());  // body 9 is the error above
+}
+
+TEST(LegacyReader, AppendixDNodeForcingOnABodyNine)
+{
+    // The report's forcing-function file verbatim, with a body 9 for its NODE function and the
+    // report's Plane 1 for its PLANE function.
+    LegacyDir t("node9");
+    t.write("input.txt", std::string(kInput) + "Forcing function file name: ff9lat.txt\n");
+    t.write("elem.txt", "RIGID BODY 9\nName T1\nMass 1.5\nInertia 0.01 0.01 0.01\nPosition 0 0 0.1\nVelocity 0.3 0.5 -0.2\n");
+    t.write("env.txt", "Plane 1\nName Plane 1\nPnt1 -.1 10 -10\nPnt2 -.1 10 10\nPnt3 -.1 -10 0\nStiffness 500.0 50.0\n");
+    fs::copy_file(kData + "appendix_d/ff9lat.txt", t.path("ff9lat.txt"));
+    hsm::Scenario sc;
+    const hsm::Diagnostics d = t.read(&sc);
+    EXPECT_EQ(d.numErrors(), 0) << d.format();
+    ASSERT_EQ(sc.model.node_motions.size(), 1u);
+    const hsm::NodeMotionSpec& nm = sc.model.node_motions[0];
+    EXPECT_EQ(nm.node, "T1/cm");  // node 1 is the primary node (spec 4.3.2: "directly to the primary node")
+    EXPECT_EQ(nm.drive.name, "Forcing Function 1");
+    EXPECT_EQ(nm.drive.direction, (hsm::Vec3d{0, 1, 0}));
+    EXPECT_EQ(nm.drive.velocity, 0.5);  // the body's initial velocity along the direction
+    EXPECT_EQ(nm.loc.line, 20);
+    ASSERT_TRUE(nm.drive.forcing);
+    const hsm::ForcingSpec& ff = *nm.drive.forcing;
+    EXPECT_EQ(ff.shape, "rectangular");
+    EXPECT_EQ(ff.type, "acceleration");
+    EXPECT_EQ(ff.begin, 0.0);
+    EXPECT_EQ(ff.end, 0.09);
+    EXPECT_TRUE(ff.hasPeak);
+    EXPECT_EQ(ff.peak, 0.0);
+    EXPECT_EQ(ff.offset, 0.0);
+    EXPECT_EQ(ff.amplitude, 50.0);
+    ASSERT_EQ(sc.model.frames.size(), 1u);
+    EXPECT_EQ(sc.model.frames[0].forcing->offset, 70.0);
+}
+
+TEST(LegacyReader, AppendixDNodeForcingAgainstAppendixDConstraintIsAnError)
+{
+    // The report's example applies its NODE function (along y) and its Constraint 1 (holding y, z
+    // and the rotations) to the same body 9: the node cannot both follow the function and stay.
+    LegacyDir t("node9held");
+    t.write("input.txt", std::string(kInput) + "Forcing function file name: ff9lat.txt\n");
+    t.write("elem.txt", "RIGID BODY 9\nName T1\nMass 1.5\nInertia 0.01 0.01 0.01\nPosition 1 0 0\n");
+    fs::copy_file(kData + "appendix_d/9env.txt", t.path("env.txt"));
+    fs::copy_file(kData + "appendix_d/ff9lat.txt", t.path("ff9lat.txt"));
+    const hsm::Diagnostics d = t.read();
+    EXPECT_EQ(d.numErrors(), 1) << d.format();
+    EXPECT_NE(d.format().find(t.path("ff9lat.txt") + ":20: error: node_motion 'Forcing Function 1': its direction 0 1 0 lies along the axes "
+                                                     "(y z) that constraint 'Constraint 1' holds fixed for body 'T1', so the node cannot "
+                                                     "move as the forcing says\n"),
+              std::string::npos)
+        << d.format();
+    // Along x, which the constraint leaves free, the same function is fine.
+    std::string ff = "NODE\nElement 9, 1\nDirection 1 0 0\nSource Standard\nFFType Acceleration\nFunction Rectangular\n"
+                     "Begin 0.0\nEnd 0.09\nAmplitude 50.0\n";
+    t.write("ff9lat.txt", ff);
+    EXPECT_EQ(t.read().format(), "");
+}
+
+TEST(LegacyReader, PlaneNodesCarryRestraintSpringsAndPlanesAreSelectedByNumber)
+{
+    LegacyDir t("restraint");
+    t.write("input.txt", std::string(kInput) + "Forcing function file name: ff.txt\n"
+                                               "Plane Output: 1, Position, 1, 2\nSpring Output: 1, Magnitude, 2, 1, 26\n");
+    t.write("elem.txt", kSpring26);
+    t.write("env.txt",
+            "SPRING 1 ! a restraint: the plane's node to the body's node\n"
+            "Name Belt\nClass T\nStiffness 10000 0\nDamping 0.25\nEndpoints PL,2,3 RB,4,12\n"
+            "SPRING 2\nClass B\nStiffness 5 6\nEndpoints PL,2,4 5,1\n"
+            "Plane 2\nName Seat back\nPnt1 -0.2 -1 -1\nPnt2 -0.2 1 -1\nPnt3 -0.2 -1 1\nStiffness 20000 100\n"
+            "Secondary node #3\nName anchor\nPosition -0.25 0.1 -0.3\n"
+            "Secondary node #4\nPosition -0.3 0 0\n");
+    t.write("ff.txt", "NODE\nElement RB,5,12\nDirection 0 0 2\nSource Standard\nFunction Haversine\nFFType Position\n"
+                      "Begin 0.01\nEnd 0.05\nAmplitude -0.02\n");
+    hsm::Scenario sc;
+    const hsm::Diagnostics d = t.read(&sc);
+    EXPECT_EQ(d.format(), t.path("ff.txt") + ":3: warning: NODE: Direction: not a unit vector (length 2); only its direction is used\n" +
+                              t.path("ff.txt") + ":1: warning: <forcing>: Haversine Position forcing function: the acceleration jumps at t = 0.01 and 0.05 s\n");
+    ASSERT_EQ(sc.model.planes.size(), 1u);
+    EXPECT_EQ(sc.model.planes[0].name, "Seat back");
+    EXPECT_EQ(sc.model.planes[0].stiffness, 20000.0);
+    EXPECT_EQ(sc.model.planes[0].damping, 100.0);
+    EXPECT_EQ(sc.model.planes[0].frame, "Seat back");
+    // Its nodes give it a frame of its own name; without a forcing function it stays at rest, its
+    // direction the plane's normal (p2 - p1) x (p3 - p1) = (0, 2, 0) x (0, 0, 2) = (4, 0, 0).
+    ASSERT_EQ(sc.model.frames.size(), 1u);
+    const hsm::FrameSpec& fr = sc.model.frames[0];
+    EXPECT_EQ(fr.name, "Seat back");
+    EXPECT_EQ(fr.direction, (hsm::Vec3d{4, 0, 0}));
+    EXPECT_FALSE(fr.forcing);
+    ASSERT_EQ(fr.nodes.size(), 2u);
+    EXPECT_EQ(fr.nodes[0].name, "anchor");
+    EXPECT_EQ(fr.nodes[0].position, (hsm::Vec3d{-0.25, 0.1, -0.3}));
+    EXPECT_EQ(fr.nodes[1].name, "node 4");
+    EXPECT_EQ(fr.nodes[1].position, (hsm::Vec3d{-0.3, 0, 0}));
+    ASSERT_EQ(sc.model.springs.size(), 3u);
+    const hsm::SpringSpec& belt = sc.model.springs[1];
+    EXPECT_EQ(belt.name, "Belt");
+    EXPECT_TRUE(belt.in_environment);
+    EXPECT_EQ(belt.type, hsm::SpringType::Tension);
+    EXPECT_EQ(belt.k1, 10000.0);
+    EXPECT_EQ(belt.k2, 0.0);
+    EXPECT_EQ(*belt.damping_ratio, 0.25);
+    EXPECT_EQ(belt.from, "Seat back/anchor");
+    EXPECT_EQ(belt.to, "C4/lf");
+    EXPECT_EQ(belt.source, "HSM-PC environment file env.txt line 1");
+    const hsm::SpringSpec& other = sc.model.springs[2];
+    EXPECT_EQ(other.name, "Environment spring 2");
+    EXPECT_EQ(other.type, hsm::SpringType::Dual);
+    EXPECT_EQ(other.k1, 5.0);
+    EXPECT_EQ(other.k2, 6.0);
+    EXPECT_FALSE(other.damping_ratio);
+    EXPECT_EQ(other.from, "Seat back/node 4");
+    EXPECT_EQ(other.to, "C3/cm");
+    // The node forcing: a position haversine on a secondary node; no initial speed for a position.
+    ASSERT_EQ(sc.model.node_motions.size(), 1u);
+    const hsm::NodeMotionSpec& nm = sc.model.node_motions[0];
+    EXPECT_EQ(nm.node, "C3/lf");
+    EXPECT_EQ(nm.drive.name, "Node forcing 1");
+    EXPECT_EQ(nm.drive.direction, (hsm::Vec3d{0, 0, 2}));
+    EXPECT_EQ(nm.drive.velocity, 0.0);
+    EXPECT_EQ(nm.drive.forcing->shape, "haversine");
+    EXPECT_EQ(nm.drive.forcing->type, "position");
+    EXPECT_EQ(nm.drive.forcing->begin, 0.01);
+    EXPECT_EQ(nm.drive.forcing->end, 0.05);
+    EXPECT_FALSE(nm.drive.forcing->hasPeak);
+    EXPECT_EQ(nm.drive.forcing->offset, 0.0);
+    EXPECT_EQ(nm.drive.forcing->amplitude, -0.02);
+    // Output selections by number: Plane 2, and SPRING 1 of the environment, SPRING 26 of the element file.
+    ASSERT_EQ(sc.simulation.outputs.size(), 2u);
+    EXPECT_EQ(sc.simulation.outputs[0].kind, hsm::ElementKind::Plane);
+    EXPECT_EQ(sc.simulation.outputs[0].names, (std::vector<std::string>{"Seat back"}));
+    EXPECT_EQ(sc.simulation.outputs[1].names, (std::vector<std::string>{"Belt", "Right Ligamentum Flavum C4-C3"}));
+}
+
+TEST(LegacyReader, UserForcingFunctionReadsItsTable)
+{
+    LegacyDir t("user");
+    t.write("input.txt", std::string(kInput) + "Forcing function file name: ff.txt\n");
+    t.write("elem.txt", kSpring26);
+    t.write("env.txt", "Plane 1\nPnt1 0 -1 -1\nPnt2 0 -1 1\nPnt3 0 1 -1\nStiffness 1000 0\n");
+    t.write("ff.txt", "PLANE\nElement 1\nDirection 0 0 -1\nSource User\nFFType Velocity\nFile sled.txt ! t, v pairs\nAmplitude 2\n");
+    t.write("sled.txt", "! time (s), velocity (m/s)\n0 0\n0.01 0.5\n0.02 1.5\n0.03 2\n");
+    hsm::Scenario sc;
+    const hsm::Diagnostics d = t.read(&sc);
+    EXPECT_EQ(d.numErrors(), 0) << d.format();
+    ASSERT_EQ(sc.model.frames.size(), 1u);
+    const hsm::ForcingSpec& f = *sc.model.frames[0].forcing;
+    EXPECT_EQ(sc.model.frames[0].name, "Plane 1");
+    EXPECT_EQ(sc.model.frames[0].direction, (hsm::Vec3d{0, 0, -1}));
+    EXPECT_EQ(f.shape, "user");
+    EXPECT_EQ(f.type, "velocity");
+    EXPECT_EQ(f.amplitude, 2.0);
+    EXPECT_EQ(f.offset, 0.0);
+    EXPECT_EQ(f.table, (std::vector<std::pair<double, double>>{{0, 0}, {0.01, 0.5}, {0.02, 1.5}, {0.03, 2}}));
 }
 
 TEST(LegacyReader, AppendixDSpring26AndConstraint1)
@@ -242,10 +434,64 @@ TEST(LegacyReader, MalformedLinesGiveExactErrors)
         e + ":9: error: RIGID BODY 2: no 'Mass' line\n" +
         e + ":12: error: SPRING 1: Class: expected T (tension-only), C (compression-only) or B (dual-acting), found 'X'\n" +
         e + ":14: error: SPRING 1: Endpoints: a spring has 2 endpoints, found 3 in 'RB,1,7 RB,3,1 RB,2,1'\n" +
-        e + ":17: error: SPRING 2: Endpoints: 'PL,1,1' is not 'RB,body,node' (only rigid-body endpoints are supported yet)\n" +
+        e + ":17: error: SPRING 2: Endpoints: 'PL,1,1': plane endpoints belong to springs of the environment file (a spring of the element file joins rigid bodies, 'RB,body,node')\n" +
         e + ":15: error: SPRING 2: no 'Class' line\n" +
         v + ":3: error: CONSTRAINT 1: Constrained Axes: expected six flags 0 or 1 (x y z translation, x y z rotation), found '0 1 2 1 1 1'\n" +
-        in + ":7: error: Spring Output: there is no SPRING 3 in the element file\n";
+        in + ":7: error: Spring Output: there is no SPRING 3 in the element or environment file\n";
+    hsm::Diagnostics d;
+    hsm::legacy::readLegacyScenarioFile(in, d);
+    EXPECT_EQ(d.format(), expected);
+}
+
+TEST(LegacyReader, MalformedPlaneRestraintAndForcingLinesGiveExactErrors)
+{
+    LegacyDir t("malformed2");
+    t.write("input.txt", std::string(kInput) + "Forcing function file name: ff.txt\nPlane Output: 1, Position, 1, 7\n"
+                                               "Spring Output: 1, Magnitude, 1, 26\n");
+    t.write("elem.txt", kSpring26);
+    t.write("env.txt",
+            "Plane 1\nPnt1 0 0\nPnt2 0 1 0\nStiffness 100 -1\nPosition 0 0 0\nSecondary node #2\nName a\n"
+            "Plane 1\nPnt1 0 0 0\n"
+            "SPRING 1\nClass T\nStiffness 1 0\nEndpoints PL,1,3 XY,1,1\n"
+            "SPRING 2\nClass T\nStiffness 1 0\nEndpoints PL,4,1 RB,9,1\n"
+            "SPRING 26\nName Lap belt\nClass T\nStiffness 1 0\nEndpoints RB,4,12 RB,5,12\n");
+    t.write("ff.txt",
+            "PLANE\nElement 3\nDirection 0 0 0\nSource Library\nFunction Square\nFFType Jerk\nBegin soon\n"
+            "PLANE\nElement 1\nDirection 1 0 0\nSource Standard\nFunction Triangular\nFFType Position\nBegin 0\nEnd 1\nAmplitude 1\nFile x.txt\n"
+            "NODE\nElement 4\nDirection 0 1 0\nSource User\nFunction Sine\nFFType Acceleration\nFile none.txt\n"
+            "NODE\nElement 4, 12\nSource User\nFFType Velocity\nBegin 0\n"
+            "PLANE\nElement 1\nDirection 1 0 0\nSource Standard\nFunction Sine\nFFType Velocity\nBegin 0\nEnd 1\nAmplitude 1\n"
+            "PLANE\nElement 1\nDirection 1 0 0\nSource Standard\nFunction Sine\nFFType Velocity\nBegin 0\nEnd 1\nAmplitude 1\n");
+    const std::string in = t.path("input.txt"), v = t.path("env.txt"), f = t.path("ff.txt");
+    const std::string expected =
+        v + ":2: error: PLANE 1: Pnt1: expected 3 numbers, found '0 0'\n" +
+        v + ":4: error: PLANE 1: Stiffness: k (N/m) and c (N s/m) must not be negative, found '100 -1'\n" +
+        v + ":5: error: PLANE 1: Position: a plane is placed by Pnt1, Pnt2 and Pnt3; a Position belongs to a 'Secondary node #k' line before it\n" +
+        v + ":1: error: PLANE 1: no 'Pnt3' line\n" +
+        v + ":6: error: PLANE 1: Secondary node #2 has no 'Position' line\n" +
+        v + ":8: error: PLANE 1: a second Plane 1\n" +
+        v + ":13: error: SPRING 1: Endpoints: Plane 1 has no node 3\n" +
+        v + ":13: error: SPRING 1: Endpoints: 'XY,1,1' is not 'RB,body,node' or 'PL,plane,node'\n" +
+        v + ":17: error: SPRING 2: Endpoints: there is no Plane 4 in the environment file\n" +
+        v + ":17: error: SPRING 2: Endpoints: RIGID BODY 9 is not in the element file\n" +
+        f + ":2: error: PLANE: Element: there is no Plane 3 in the environment file\n" +
+        f + ":3: error: PLANE: Direction: the zero vector\n" +
+        f + ":4: error: PLANE: Source: expected 'Standard' or 'User', found 'Library'\n" +
+        f + ":5: error: PLANE: Function: expected Rectangular, Triangular, Haversine or Sine, found 'Square'\n" +
+        f + ":6: error: PLANE: FFType: expected Position, Velocity or Acceleration, found 'Jerk'\n" +
+        f + ":7: error: PLANE: Begin: expected 1 number, found 'soon'\n" +
+        f + ":8: error: PLANE: no 'Peak' line (a standard triangular function needs it)\n" +
+        f + ":17: error: PLANE: File: a table file is for 'Source User', not a standard function\n" +
+        f + ":19: error: NODE: Element: expected 'body, node', found '4'\n" +
+        f + ":22: error: NODE: Function: a user-supplied function has no standard shape; drop the line or use 'Source Standard'\n" +
+        f + ":24: error: NODE: File: " + t.path("none.txt") + ": cannot open the forcing-function table\n" +
+        f + ":25: error: NODE: no 'Direction' line\n" +
+        f + ":25: warning: NODE: Begin, End and Peak are not used by a user-supplied function: its times are in its file\n" +
+        f + ":25: error: NODE: no 'File' line (a user-supplied function reads its (t, value) pairs from a file)\n" +
+        f + ":39: error: PLANE: Plane 1 already has a forcing function (line 30); HSM-PC allows one per plane\n" +
+        in + ":6: error: Plane Output: there is no PLANE 7 in the environment file\n" +
+        in + ":7: error: Spring Output: SPRING 26 is in the element file ('Right Ligamentum Flavum C4-C3') and in the environment file "
+             "('Lap belt'); select the springs by '*'\n";
     hsm::Diagnostics d;
     hsm::legacy::readLegacyScenarioFile(in, d);
     EXPECT_EQ(d.format(), expected);
@@ -323,6 +569,192 @@ TEST(LegacyReader, WrittenXmlReadsBackToTheSameScenario)
     EXPECT_EQ(a.settledStateBasis, b.settledStateBasis);
     EXPECT_EQ(hsm::exactNumber(0.1), "0.1");
     EXPECT_EQ(hsm::exactNumber(1.0 / 3.0), "0.3333333333333333");
+}
+
+void expectSameForcing(const std::optional<hsm::ForcingSpec>& x, const std::optional<hsm::ForcingSpec>& y, const std::string& what)
+{
+    ASSERT_EQ(x.has_value(), y.has_value()) << what;
+    if (!x) return;
+    EXPECT_EQ(x->shape, y->shape) << what;
+    EXPECT_EQ(x->type, y->type) << what;
+    EXPECT_EQ(x->begin, y->begin) << what;
+    EXPECT_EQ(x->end, y->end) << what;
+    EXPECT_EQ(x->hasEnd, y->hasEnd) << what;
+    EXPECT_EQ(x->peak, y->peak) << what;
+    EXPECT_EQ(x->hasPeak, y->hasPeak) << what;
+    EXPECT_EQ(x->offset, y->offset) << what;
+    EXPECT_EQ(x->amplitude, y->amplitude) << what;
+    EXPECT_EQ(x->table, y->table) << what;
+    EXPECT_EQ(x->hold, y->hold) << what;
+}
+
+void expectSameNodes(const std::vector<hsm::NodeSpec>& x, const std::vector<hsm::NodeSpec>& y)
+{
+    ASSERT_EQ(x.size(), y.size());
+    for (size_t k = 0; k < x.size(); ++k) {
+        EXPECT_EQ(x[k].name, y[k].name);
+        EXPECT_EQ(x[k].position, y[k].position);
+    }
+}
+
+/// Every field of every environment element the writer writes.
+void expectSameEnvironment(const hsm::ModelSpec& a, const hsm::ModelSpec& b)
+{
+    ASSERT_EQ(a.fixed_nodes.size(), b.fixed_nodes.size());
+    for (size_t i = 0; i < a.fixed_nodes.size(); ++i) {
+        EXPECT_EQ(a.fixed_nodes[i].name, b.fixed_nodes[i].name);
+        EXPECT_EQ(a.fixed_nodes[i].position, b.fixed_nodes[i].position);
+    }
+    ASSERT_EQ(a.frames.size(), b.frames.size());
+    for (size_t i = 0; i < a.frames.size(); ++i) {
+        const auto &x = a.frames[i], &y = b.frames[i];
+        EXPECT_EQ(x.name, y.name);
+        EXPECT_EQ(x.direction, y.direction);
+        EXPECT_EQ(x.velocity, y.velocity);
+        expectSameForcing(x.forcing, y.forcing, "frame " + x.name);
+        ASSERT_EQ(x.translations.size(), y.translations.size());
+        for (size_t k = 0; k < x.translations.size(); ++k) {
+            EXPECT_EQ(x.translations[k].direction, y.translations[k].direction);
+            EXPECT_EQ(x.translations[k].velocity, y.translations[k].velocity);
+            expectSameForcing(x.translations[k].forcing, y.translations[k].forcing, "translation of " + x.name);
+        }
+        expectSameForcing(x.rotation, y.rotation, "rotation of " + x.name);
+        EXPECT_EQ(x.rotation_axis, y.rotation_axis);
+        EXPECT_EQ(x.rotation_center, y.rotation_center);
+        expectSameNodes(x.nodes, y.nodes);
+    }
+    ASSERT_EQ(a.planes.size(), b.planes.size());
+    for (size_t i = 0; i < a.planes.size(); ++i) {
+        const auto &x = a.planes[i], &y = b.planes[i];
+        EXPECT_EQ(x.name, y.name);
+        EXPECT_EQ(x.frame, y.frame);
+        EXPECT_EQ(x.p1, y.p1);
+        EXPECT_EQ(x.p2, y.p2);
+        EXPECT_EQ(x.p3, y.p3);
+        EXPECT_EQ(x.stiffness, y.stiffness);
+        EXPECT_EQ(x.damping, y.damping);
+        EXPECT_EQ(x.onset, y.onset);
+        EXPECT_EQ(x.friction, y.friction);
+        EXPECT_EQ(x.slip_velocity, y.slip_velocity);
+    }
+    ASSERT_EQ(a.welds.size(), b.welds.size());
+    for (size_t i = 0; i < a.welds.size(); ++i) {
+        EXPECT_EQ(a.welds[i].name, b.welds[i].name);
+        EXPECT_EQ(a.welds[i].body, b.welds[i].body);
+        EXPECT_EQ(a.welds[i].frame, b.welds[i].frame);
+    }
+    ASSERT_EQ(a.node_motions.size(), b.node_motions.size());
+    for (size_t i = 0; i < a.node_motions.size(); ++i) {
+        const auto &x = a.node_motions[i], &y = b.node_motions[i];
+        EXPECT_EQ(x.node, y.node);
+        EXPECT_EQ(x.drive.name, y.drive.name);
+        EXPECT_EQ(x.drive.direction, y.drive.direction);
+        EXPECT_EQ(x.drive.velocity, y.drive.velocity);
+        expectSameForcing(x.drive.forcing, y.drive.forcing, "node_motion " + x.drive.name);
+    }
+    ASSERT_EQ(a.loads.size(), b.loads.size());
+    for (size_t i = 0; i < a.loads.size(); ++i) {
+        const auto &x = a.loads[i], &y = b.loads[i];
+        EXPECT_EQ(x.name, y.name);
+        EXPECT_EQ(x.node, y.node);
+        EXPECT_EQ(x.direction, y.direction);
+        EXPECT_EQ(x.moment, y.moment);
+        expectSameForcing(x.forcing, y.forcing, "load " + x.name);
+    }
+    ASSERT_EQ(a.springs.size(), b.springs.size());
+    for (size_t i = 0; i < a.springs.size(); ++i) {
+        EXPECT_EQ(a.springs[i].name, b.springs[i].name);
+        EXPECT_EQ(a.springs[i].from, b.springs[i].from);
+        EXPECT_EQ(a.springs[i].to, b.springs[i].to);
+        EXPECT_EQ(a.springs[i].k1, b.springs[i].k1);
+        EXPECT_EQ(a.springs[i].k2, b.springs[i].k2);
+        EXPECT_EQ(a.springs[i].damping_ratio, b.springs[i].damping_ratio);
+        EXPECT_EQ(a.springs[i].in_environment, b.springs[i].in_environment);
+        EXPECT_EQ(a.springs[i].source, b.springs[i].source);
+    }
+}
+
+TEST(LegacyReader, PlanesRestraintsAndForcingFunctionsWriteBackToTheSameScenario)
+{
+    LegacyDir t("roundtrip2");
+    t.write("input.txt", std::string(kInput) + "Forcing function file name: ff.txt\n");
+    t.write("elem.txt", kSpring26);
+    t.write("env.txt",
+            "Plane 1\nName Seat back\nPnt1 -0.2 -1 -1\nPnt2 -0.2 1 -1\nPnt3 -0.2 -1 1\nStiffness 20000 100\n"
+            "Secondary node #3\nName anchor\nPosition -0.25 0.1 -0.3\n"
+            "Plane 2\nName Floor\nPnt1 -1 -1 0.3\nPnt2 -1 1 0.3\nPnt3 1 -1 0.3\nStiffness 5000 10\n"
+            "SPRING 1\nName Belt\nClass T\nStiffness 10000 0\nDamping 0.25\nEndpoints PL,1,3 RB,4,12\n");
+    t.write("ff.txt",
+            "PLANE\nElement 1\nDirection 1 0 0\nSource Standard\nFunction Triangular\nFFType Acceleration\n"
+            "Begin 0.0\nEnd 0.1\nPeak 0.03\nOffset 0\nAmplitude 70.0\n"
+            "PLANE\nElement 2\nDirection 0 0 -1\nSource User\nFFType Position\nFile lift.txt\n"
+            "NODE\nElement 5, 12\nName Push\nDirection 0 1 0\nSource Standard\nFunction Sine\nFFType Velocity\n"
+            "Begin 0.0\nEnd 0.05\nOffset 0\nAmplitude 0.1 ! m/s\n");
+    t.write("lift.txt", "0 0\n0.01 0.001\n0.02 0.003\n0.03 0.00123456789\n0.04 0\n");
+    const hsm::Scenario a = hsm::legacy::loadLegacyScenario(t.path("input.txt"));
+    ASSERT_EQ(a.model.planes.size(), 2u);
+    ASSERT_EQ(a.model.frames.size(), 2u);
+    ASSERT_EQ(a.model.node_motions.size(), 1u);
+    const hsm::Scenario b = hsm::loadScenarioString(hsm::writeScenarioXml(a), "written.xml");
+    expectSameEnvironment(a.model, b.model);
+    EXPECT_FALSE(a.settledStateBasis.empty());
+    EXPECT_EQ(a.settledStateBasis, b.settledStateBasis);
+    // The three files hsm import writes read back to the same Scenario too.
+    t.write("model.xml", hsm::writeModelXml(a));
+    t.write("environment.xml", hsm::writeEnvironmentXml(a));
+    t.write("simulation.xml", hsm::writeSimulationXml(a, "model.xml", "environment.xml"));
+    const hsm::Scenario c = hsm::loadScenario(t.path("simulation.xml"));
+    expectSameEnvironment(a.model, c.model);
+    EXPECT_EQ(a.settledStateBasis, c.settledStateBasis);
+}
+
+TEST(XmlWriter, EveryEnvironmentElementReadsBack)
+{
+    // Elements the legacy reader never makes (translations, rotations, loads, welds, fixed nodes,
+    // a plane on a shared frame, friction), so that the writer is the reader's inverse on all of them.
+    const char* xml = R"(<?xml version="1.0"?>
+<hsm version="1">
+  <model name="m">
+    <body name="Pelvis" mass="10" inertia="0.1 0.1 0.1" position="0 0 0.2"><node name="seat" position="0 0 0.1"/></body>
+    <body name="Head" mass="4" inertia="0.02 0.02 0.02" position="0 0 -0.5"><node name="chin" position="0.05 0 0.05"/></body>
+  </model>
+  <environment>
+    <fixed_node name="anchor" position="-0.5 0 -0.5"/>
+    <frame name="Sled">
+      <translation direction="1 0 0" velocity="0.5"><forcing shape="haversine" type="acceleration" begin="0" end="0.1" amplitude="-30"/></translation>
+      <translation direction="0 0 1"><forcing shape="user" type="acceleration" table="0 0; 0.05 2.5; 0.1 0.25; 0.2 0" extrapolation="hold"/></translation>
+      <rotation axis="0 1 0" center="0 0 0.3"><forcing shape="sine" type="position" begin="0" end="0.2" amplitude="0.1"/></rotation>
+      <node name="belt" position="-0.3 0 -0.1"/>
+    </frame>
+    <frame name="Cart" direction="0 1 0" velocity="2"/>
+    <plane name="Seat" frame="Sled" p1="-1 -1 0.31" p2="-1 1 0.31" p3="1 -1 0.31" stiffness="1e5" damping="300" onset="2000" friction="0.4" slip_velocity="0.002"/>
+    <weld name="Pelvis on seat" body="Pelvis" frame="Sled"/>
+    <spring name="Tether" type="tension" from="ground/anchor" to="Head/chin" k1="100" damping_coefficient="3"/>
+    <node_motion name="Nod" node="Head/chin" direction="0 0 1" velocity="0.25"><forcing shape="rectangular" type="acceleration" begin="0.01" end="0.02" offset="1" amplitude="5"/></node_motion>
+    <load name="Push" node="Head/cm" direction="0 1 0" kind="moment"><forcing shape="triangular" begin="0" end="0.1" peak="0.02" amplitude="3"/></load>
+  </environment>
+</hsm>
+)";
+    const hsm::Scenario a = hsm::loadScenarioString(xml, "all.xml");
+    ASSERT_EQ(a.model.frames.size(), 2u);
+    ASSERT_EQ(a.model.loads.size(), 1u);
+    const hsm::Scenario b = hsm::loadScenarioString(hsm::writeScenarioXml(a), "written.xml");
+    expectSameEnvironment(a.model, b.model);
+    // The written text is a fixed point (the original spells numbers its own way, "1e5").
+    EXPECT_EQ(hsm::writeScenarioXml(a), hsm::writeScenarioXml(b));
+}
+
+TEST(XmlWriter, RefusesWhatItCannotWriteYet)
+{
+    hsm::Scenario sc;
+    sc.model.discs.emplace_back();
+    sc.model.muscles.emplace_back();
+    try {
+        hsm::writeEnvironmentXml(sc);
+        ADD_FAILURE() << "no exception";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "the XML writer cannot write discs, muscles yet; nothing was written");
+    }
 }
 
 }  // namespace

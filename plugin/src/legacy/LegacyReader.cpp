@@ -1,5 +1,6 @@
 #include "hsm/legacy/LegacyReader.h"
 
+#include "hsm/environment/ForcingFunction.h"
 #include "hsm/model/Validator.h"
 #include "hsm/model/XmlReader.h"
 #include "hsm/model/XmlWriter.h"
@@ -145,6 +146,14 @@ struct LegacyBody {
     std::map<int, std::string> nodes;  ///< secondary node number -> name
 };
 
+/// A plane as numbered in the environment file.
+struct LegacyPlane {
+    std::string name;
+    size_t index = 0;                  ///< in ModelSpec::planes
+    std::map<int, std::string> nodes;  ///< secondary node number -> name
+    int forcingLine = 0;               ///< the forcing-function block that moves it, 0: none yet
+};
+
 /// An output selection line of the simulation file, before numbers become names.
 struct RawOutput {
     ElementKind kind;
@@ -194,7 +203,10 @@ private:
     Scenario sc_;
     NamedFile elementFile_, environmentFile_, forcingFile_;
     std::map<int, LegacyBody> bodies_;
-    std::map<int, std::string> springs_;
+    std::map<int, std::string> springs_;     ///< the element file's springs
+    std::map<int, std::string> envSprings_;  ///< the environment file's springs (restraints)
+    std::map<int, LegacyPlane> planes_;
+    int nodeForcings_ = 0;                   ///< NODE blocks read so far (for default names)
     std::vector<RawOutput> outputs_;
 
     static bool slurp(const std::string& path, std::string& text)
@@ -411,7 +423,7 @@ private:
         for (RawOutput& o : outputs_) {
             OutputRequest r{o.kind, o.quantities, {}, o.loc};
             const std::string shown = o.legacyKind + " Output";
-            if (!o.numbers.empty() && o.kind != ElementKind::Body && o.kind != ElementKind::Spring) {
+            if (!o.numbers.empty() && o.kind != ElementKind::Body && o.kind != ElementKind::Spring && o.kind != ElementKind::Plane) {
                 d_.error(o.loc, shown, "selecting " + lower(o.legacyKind) +
                                            " elements by number is not supported yet: the legacy reader does not read them yet");
                 continue;
@@ -420,10 +432,18 @@ private:
             for (int id : o.numbers) {
                 if (o.kind == ElementKind::Body && bodies_.count(id)) {
                     r.names.push_back(bodies_[id].name);
-                } else if (o.kind == ElementKind::Spring && springs_.count(id)) {
-                    r.names.push_back(springs_[id]);
+                } else if (o.kind == ElementKind::Spring && springs_.count(id) && envSprings_.count(id)) {
+                    d_.error(o.loc, shown, "SPRING " + std::to_string(id) + " is in the element file ('" + springs_[id] +
+                                               "') and in the environment file ('" + envSprings_[id] + "'); select the springs by '*'");
+                    ok = false;
+                } else if (o.kind == ElementKind::Spring && (springs_.count(id) || envSprings_.count(id))) {
+                    r.names.push_back(springs_.count(id) ? springs_[id] : envSprings_[id]);
+                } else if (o.kind == ElementKind::Plane && planes_.count(id)) {
+                    r.names.push_back(planes_[id].name);
                 } else {
-                    d_.error(o.loc, shown, "there is no " + upper(o.legacyKind) + " " + std::to_string(id) + " in the element file");
+                    d_.error(o.loc, shown, "there is no " + upper(o.legacyKind) + " " + std::to_string(id) + " in the " +
+                                               (o.kind == ElementKind::Body ? "element file" : o.kind == ElementKind::Plane ? "environment file"
+                                                                                                                           : "element or environment file"));
                     ok = false;
                 }
             }
@@ -508,7 +528,7 @@ private:
         sc_.model.loc = {file, 1};
         for (const Block& b : blocks(text, file, {"rigid body", "spring", "muscle", "disc", "hydrodynamic"}, true, "element")) {
             if (b.kind == "RIGID BODY") rigidBody(b, file);
-            else if (b.kind == "SPRING") spring(b, file);
+            else if (b.kind == "SPRING") spring(b, file, false);
             else
                 d_.error({file, b.line}, b.label(), lower(b.kind) + " elements are not supported yet by the legacy reader "
                                                     "(write it as XML by hand: docs/legacy-files.md)");
@@ -602,41 +622,71 @@ private:
         sc_.model.bodies.push_back(std::move(body));
     }
 
-    /// `RB,5,12` or `5,12` -> "Body/node"; reports what is wrong.
-    std::optional<std::string> endpoint(const Block& b, const Line& l, const std::string& token, const std::string& file)
+    /// `RB,5,12` or `5,12` -> "Body/node"; in the environment file (`environment`) also `PL,1,2` ->
+    /// "Plane/node", a node of a plane of that file. `what` names the field in messages; `inElementFile`
+    /// says whether a missing body may just come later in the same file.
+    std::optional<std::string> endpoint(const Block& b, const Line& l, const std::string& token, const std::string& file,
+                                        bool environment, const std::string& what = "Endpoints", bool inElementFile = true)
     {
         auto t = tokens(token, ",");
-        if (!t.empty() && lower(t[0]) == "rb") t.erase(t.begin());
-        int body = 0, node = 0;
-        if (t.size() != 2 || !toInteger(t[0], body) || !toInteger(t[1], node)) {
-            d_.error({file, l.number}, b.label(), "Endpoints: '" + token + "' is not 'RB,body,node' (only rigid-body endpoints are supported yet)");
+        std::string prefix;
+        if (!t.empty() && std::isalpha(static_cast<unsigned char>(t[0][0]))) {
+            prefix = lower(t[0]);
+            t.erase(t.begin());
+        }
+        const std::string forms = environment ? "'RB,body,node' or 'PL,plane,node'" : "'RB,body,node'";
+        const bool plane = prefix == "pl" || prefix == "plane";
+        int number = 0, node = 0;
+        if ((prefix != "" && prefix != "rb" && !plane) || t.size() != 2 || !toInteger(t[0], number) || !toInteger(t[1], node)) {
+            d_.error({file, l.number}, b.label(), what + ": '" + token + "' is not " + forms);
             return std::nullopt;
         }
-        const auto it = bodies_.find(body);
+        if (plane) {
+            if (!environment) {
+                d_.error({file, l.number}, b.label(), what + ": '" + token + "': plane endpoints belong to springs of the environment "
+                                                             "file (a spring of the element file joins rigid bodies, 'RB,body,node')");
+                return std::nullopt;
+            }
+            const auto it = planes_.find(number);
+            if (it == planes_.end()) {
+                d_.error({file, l.number}, b.label(), what + ": there is no Plane " + std::to_string(number) + " in the environment file");
+                return std::nullopt;
+            }
+            const auto n = it->second.nodes.find(node);
+            if (n == it->second.nodes.end()) {
+                d_.error({file, l.number}, b.label(), what + ": Plane " + std::to_string(number) + " has no node " + std::to_string(node));
+                return std::nullopt;
+            }
+            return it->second.name + "/" + n->second;
+        }
+        const auto it = bodies_.find(number);
         if (it == bodies_.end()) {
-            d_.error({file, l.number}, b.label(), "Endpoints: RIGID BODY " + std::to_string(body) +
-                                                      " is not defined before this element (rigid bodies come first)");
+            d_.error({file, l.number}, b.label(), what + ": RIGID BODY " + std::to_string(number) +
+                                                      (inElementFile && !environment ? " is not defined before this element (rigid bodies come first)" : " is not in the element file"));
             return std::nullopt;
         }
         if (node == 1) return it->second.name + "/cm";
         const auto n = it->second.nodes.find(node);
         if (n == it->second.nodes.end()) {
-            d_.error({file, l.number}, b.label(), "Endpoints: RIGID BODY " + std::to_string(body) + " has no node " + std::to_string(node));
+            d_.error({file, l.number}, b.label(), what + ": RIGID BODY " + std::to_string(number) + " has no node " + std::to_string(node));
             return std::nullopt;
         }
         return it->second.name + "/" + n->second;
     }
 
-    void spring(const Block& b, const std::string& file)
+    /// A SPRING block of the element file or (`environment`, a restraint) of the environment file.
+    void spring(const Block& b, const std::string& file, bool environment)
     {
         const SourceLoc loc{file, b.line};
-        if (springs_.count(b.number)) {
+        std::map<int, std::string>& numbered = environment ? envSprings_ : springs_;
+        if (numbered.count(b.number)) {
             d_.error(loc, b.label(), "a second SPRING " + std::to_string(b.number));
             return;
         }
         SpringSpec s;
         s.loc = loc;
-        s.source = sourceOf("element", file, b.line);
+        s.in_environment = environment;
+        s.source = sourceOf(environment ? "environment" : "element", file, b.line);
         std::map<std::string, int> seen;
         bool ok = true;
         for (const Line& l : b.fields) {
@@ -667,7 +717,7 @@ private:
                     ok = false;
                     continue;
                 }
-                const auto from = endpoint(b, l, t[0], file), to = endpoint(b, l, t[1], file);
+                const auto from = endpoint(b, l, t[0], file, environment), to = endpoint(b, l, t[1], file, environment);
                 if (from && to) s.from = *from, s.to = *to;
                 else ok = false;
             }
@@ -679,19 +729,130 @@ private:
                 d_.error(loc, b.label(), "no '" + r + "' line");
                 ok = false;
             }
-        if (s.name.empty()) s.name = "Spring " + std::to_string(b.number);
-        springs_[b.number] = s.name;
+        // The element file's "Spring n" would clash with the environment's "Spring n".
+        if (s.name.empty()) s.name = (environment ? "Environment spring " : "Spring ") + std::to_string(b.number);
+        numbered[b.number] = s.name;
         if (ok) sc_.model.springs.push_back(std::move(s));
     }
 
     void readEnvironmentFile(const std::string& text, const std::string& file)
     {
-        for (const Block& b : blocks(text, file, {"constraint", "plane", "spring"}, true, "environment")) {
+        const auto all = blocks(text, file, {"constraint", "plane", "spring"}, true, "environment");
+        // Planes first, so that a restraint may name a plane's node wherever the plane is in the file.
+        for (const Block& b : all)
+            if (b.kind == "PLANE") plane(b, file);
+        for (const Block& b : all) {
             if (b.kind == "CONSTRAINT") constraint(b, file);
-            else if (b.kind == "PLANE")
-                d_.error({file, b.line}, b.label(), "contact planes are not supported yet by the legacy reader (write it as a <plane>: docs/legacy-files.md)");
-            else
-                d_.error({file, b.line}, b.label(), "springs of the environment file are not supported yet by the legacy reader (docs/legacy-files.md)");
+            else if (b.kind == "SPRING") spring(b, file, true);
+        }
+    }
+
+    /// The frame a plane moves with, created (named after the plane, at rest, along its normal, as the
+    /// XML reader does for a <plane> with its own <node>s or <forcing>) if it has none yet.
+    FrameSpec& planeFrame(LegacyPlane& lp)
+    {
+        PlaneSpec& p = sc_.model.planes[lp.index];
+        for (FrameSpec& f : sc_.model.frames)
+            if (f.name == p.name) return f;
+        FrameSpec f;
+        f.name = p.name;
+        f.loc = p.loc;
+        const Vec3d a{p.p2[0] - p.p1[0], p.p2[1] - p.p1[1], p.p2[2] - p.p1[2]};
+        const Vec3d c{p.p3[0] - p.p1[0], p.p3[1] - p.p1[1], p.p3[2] - p.p1[2]};
+        f.direction = {a[1] * c[2] - a[2] * c[1], a[2] * c[0] - a[0] * c[2], a[0] * c[1] - a[1] * c[0]};
+        p.frame = p.name;
+        sc_.model.frames.push_back(std::move(f));
+        return sc_.model.frames.back();
+    }
+
+    /// `Plane n`: Name, corners Pnt1..Pnt3 (global, m), `Stiffness k c` (spec 4.3.1's F = k1 x + k2 x':
+    /// N/m and N s/m), and secondary nodes (global positions at the start, moving with the plane).
+    void plane(const Block& b, const std::string& file)
+    {
+        const SourceLoc loc{file, b.line};
+        if (planes_.count(b.number)) {
+            d_.error(loc, b.label(), "a second Plane " + std::to_string(b.number));
+            return;
+        }
+        const double nan = std::nan("");
+        PlaneSpec p;
+        p.loc = loc;
+        p.p1 = p.p2 = p.p3 = {nan, nan, nan};
+        p.stiffness = nan;
+        std::map<std::string, int> seen;
+        std::vector<NodeSpec> nodes;
+        std::vector<int> nodeNumbers;
+        std::vector<bool> nodeHasPosition;
+        std::map<int, int> nodeLines;
+        bool inNode = false;
+        for (const Line& l : b.fields) {
+            std::string value;
+            const auto f = field(b, l, {"name", "pnt1", "pnt2", "pnt3", "stiffness", "secondary node", "position"}, seen,
+                                 inNode ? "node " + std::to_string(nodeNumbers.back()) + ":" : "", value, file);
+            if (!f) continue;
+            std::vector<double> x;
+            if (*f == "secondary node") {
+                std::string v = value;
+                if (!v.empty() && v[0] == '#') v = trim(v.substr(1));
+                int k = 0;
+                inNode = false;
+                if (!toInteger(v, k) || k < 1) {
+                    d_.error({file, l.number}, b.label(), "Secondary node: expected a node number, found '" + value + "'");
+                } else if (nodeLines.count(k)) {
+                    d_.error({file, l.number}, b.label(), "a second Secondary node #" + std::to_string(k) + " (the first is at line " +
+                                                              std::to_string(nodeLines[k]) + ")");
+                } else {
+                    nodeLines[k] = l.number;
+                    nodes.push_back({"node " + std::to_string(k), {0, 0, 0}, {file, l.number}});
+                    nodeNumbers.push_back(k);
+                    nodeHasPosition.push_back(false);
+                    inNode = true;
+                }
+                continue;
+            }
+            if (inNode && (*f == "name" || *f == "position")) {
+                if (*f == "name") nodes.back().name = value;
+                else if (numbers(b, l, "Position", value, 3, x, file)) {
+                    nodes.back().position = {x[0], x[1], x[2]};
+                    nodeHasPosition.back() = true;
+                }
+                continue;
+            }
+            if (*f == "name") p.name = value;
+            else if (*f == "position") {
+                d_.error({file, l.number}, b.label(), "Position: a plane is placed by Pnt1, Pnt2 and Pnt3; a Position belongs to a "
+                                                      "'Secondary node #k' line before it");
+            } else if (*f == "stiffness") {
+                if (!numbers(b, l, "Stiffness", value, 2, x, file)) continue;
+                if (x[0] < 0 || x[1] < 0) {
+                    d_.error({file, l.number}, b.label(), "Stiffness: k (N/m) and c (N s/m) must not be negative, found '" + value + "'");
+                } else p.stiffness = x[0], p.damping = x[1];
+            } else {
+                Vec3d& corner = *f == "pnt1" ? p.p1 : *f == "pnt2" ? p.p2 : p.p3;
+                const std::string shown = "Pnt" + f->substr(3);
+                if (numbers(b, l, shown, value, 3, x, file)) corner = {x[0], x[1], x[2]};
+            }
+        }
+        for (const auto& [key, shown] : {std::pair<const char*, const char*>{"pnt1", "Pnt1"}, {"pnt2", "Pnt2"}, {"pnt3", "Pnt3"},
+                                         {"stiffness", "Stiffness"}})
+            if (!seen.count(key)) {
+                d_.error(loc, b.label(), std::string("no '") + shown + "' line");
+            }
+        for (size_t i = 0; i < nodes.size(); ++i)
+            if (!nodeHasPosition[i]) {
+                d_.error(nodes[i].loc, b.label(), "Secondary node #" + std::to_string(nodeNumbers[i]) + " has no 'Position' line");
+            }
+        if (p.name.empty()) p.name = "Plane " + std::to_string(b.number);
+        LegacyPlane lp{p.name, sc_.model.planes.size(), {}, 0};
+        for (size_t i = 0; i < nodes.size(); ++i) lp.nodes[nodeNumbers[i]] = nodes[i].name;
+        // Known even if flawed, so that its restraints and forcing function are not reported again;
+        // a flawed plane is not built, nothing is simulated with an error anyway.
+        sc_.model.planes.push_back(std::move(p));
+        planes_[b.number] = lp;
+        if (!nodes.empty()) {
+            // A frame starts at the model origin, so a node's global start position is its frame position.
+            FrameSpec& f = planeFrame(planes_[b.number]);
+            f.nodes = std::move(nodes);
         }
     }
 
@@ -743,9 +904,175 @@ private:
 
     void readForcingFile(const std::string& text, const std::string& file)
     {
-        for (const Block& b : blocks(text, file, {"plane", "node"}, false, "forcing function"))
-            d_.error({file, b.line}, b.label(), "forcing functions are not supported yet by the legacy reader "
-                                                "(write it as a <frame> or <node_motion> with a <forcing>: docs/legacy-files.md)");
+        for (const Block& b : blocks(text, file, {"plane", "node"}, false, "forcing function")) forcingFunction(b, file);
+    }
+
+    /// A PLANE or NODE block (spec 4.3.2, Table 4-1): the plane's frame gets the forcing along
+    /// `Direction`; a node gets a <node_motion>. Offset, Amplitude, Begin, End and Peak are kept as
+    /// they are (f = Offset + Amplitude s(t), docs/theory.md section 11).
+    void forcingFunction(const Block& b, const std::string& file)
+    {
+        const SourceLoc loc{file, b.line};
+        const bool isPlane = b.kind == "PLANE";
+        std::map<std::string, int> seen;
+        bool ok = true;
+        ForcingSpec f;
+        f.loc = loc;
+        std::string name, source, userFile;
+        int userFileLine = 0;
+        std::optional<Vec3d> direction;
+        int planeNumber = 0;
+        std::optional<std::string> node;
+        std::optional<double> begin, end, peak, offset, amplitude;
+        auto err = [&](const Line& l, const std::string& what) {
+            d_.error({file, l.number}, b.label(), what);
+            ok = false;
+        };
+        for (const Line& l : b.fields) {
+            std::string value;
+            const auto fl = field(b, l, {"element", "name", "direction", "source", "function", "fftype", "begin", "end", "peak",
+                                         "offset", "amplitude", "file"},
+                                  seen, "", value, file);
+            if (!fl) { ok = false; continue; }
+            std::vector<double> x;
+            const std::string v = lower(value);
+            if (*fl == "element") {
+                if (isPlane) {
+                    if (!toInteger(value, planeNumber)) err(l, "Element: expected a plane number, found '" + value + "'");
+                    else if (!planes_.count(planeNumber)) err(l, "Element: there is no Plane " + std::to_string(planeNumber) + " in the environment file");
+                } else {
+                    const auto t = tokens(value, " ,");
+                    std::string joined;
+                    for (const auto& w : t) joined += (joined.empty() ? "" : ",") + w;
+                    if (t.size() < 2 || t.size() > 3) err(l, "Element: expected 'body, node', found '" + value + "'");
+                    else if (!(node = endpoint(b, l, joined, file, false, "Element", false))) ok = false;
+                }
+            } else if (*fl == "name") {
+                name = value;
+            } else if (*fl == "direction") {
+                if (!numbers(b, l, "Direction", value, 3, x, file)) { ok = false; continue; }
+                const double n = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+                if (n == 0) err(l, "Direction: the zero vector");
+                else {
+                    direction = Vec3d{x[0], x[1], x[2]};
+                    if (std::abs(n - 1) > 1e-6)
+                        d_.warning({file, l.number}, b.label(), "Direction: not a unit vector (length " + exactNumber(n) + "); only its direction is used");
+                }
+            } else if (*fl == "source") {
+                if (v == "standard" || v == "user") source = v;
+                else err(l, "Source: expected 'Standard' or 'User', found '" + value + "'");
+            } else if (*fl == "function") {
+                if (v == "rectangular" || v == "triangular" || v == "haversine" || v == "sine") f.shape = v;
+                else if (v == "sinusoidal") f.shape = "sine";
+                else if (v == "user") f.shape = "user";
+                else err(l, "Function: expected Rectangular, Triangular, Haversine or Sine, found '" + value + "'");
+            } else if (*fl == "fftype") {
+                if (v == "position" || v == "velocity" || v == "acceleration") f.type = v;
+                else err(l, "FFType: expected Position, Velocity or Acceleration, found '" + value + "'");
+            } else if (*fl == "file") {
+                userFile = value;
+                userFileLine = l.number;
+            } else {
+                if (!numbers(b, l, std::string(1, static_cast<char>(std::toupper(static_cast<unsigned char>((*fl)[0])))) + fl->substr(1),
+                             value, 1, x, file)) {
+                    ok = false;
+                    continue;
+                }
+                (*fl == "begin" ? begin : *fl == "end" ? end : *fl == "peak" ? peak : *fl == "offset" ? offset : amplitude) = x[0];
+            }
+        }
+        for (const auto& [key, shown] : {std::pair<const char*, const char*>{"element", "Element"}, {"direction", "Direction"},
+                                         {"source", "Source"}, {"fftype", "FFType"}})
+            if (!seen.count(key)) {
+                d_.error(loc, b.label(), std::string("no '") + shown + "' line");
+                ok = false;
+            }
+        if (source == "standard") {
+            if (f.shape == "user") {
+                d_.error({file, seen["function"]}, b.label(), "Function: 'User' needs 'Source User' and a 'File' line");
+                ok = false;
+            }
+            std::vector<std::string> needed = {"Function", "Begin", "End", "Amplitude"};
+            if (f.shape == "triangular") needed.push_back("Peak");
+            for (const std::string& shown : needed)
+                if (!seen.count(lower(shown))) {  // a line given but malformed is reported where it is
+                    d_.error(loc, b.label(), "no '" + shown + "' line (a standard " +
+                                                 (f.shape.empty() ? std::string("function") : f.shape + " function") + " needs it)");
+                    ok = false;
+                }
+            if (!userFile.empty()) {
+                d_.error({file, userFileLine}, b.label(), "File: a table file is for 'Source User', not a standard function");
+                ok = false;
+            }
+        } else if (source == "user") {
+            if (!f.shape.empty() && f.shape != "user") {
+                d_.error({file, seen["function"]}, b.label(), "Function: a user-supplied function has no standard shape; "
+                                                             "drop the line or use 'Source Standard'");
+                ok = false;
+            }
+            f.shape = "user";
+            if (begin || end || peak)
+                d_.warning(loc, b.label(), "Begin, End and Peak are not used by a user-supplied function: its times are in its file");
+            if (userFile.empty()) {
+                d_.error(loc, b.label(), "no 'File' line (a user-supplied function reads its (t, value) pairs from a file)");
+                ok = false;
+            } else {
+                try {
+                    f.table = readForcingTableCsv(resolved(fs::path(file).parent_path(), userFile));
+                } catch (const std::exception& e) {
+                    d_.error({file, userFileLine}, b.label(), std::string("File: ") + e.what());
+                    ok = false;
+                }
+            }
+        }
+        if (begin) f.begin = *begin;
+        if (end) f.end = *end, f.hasEnd = true;
+        if (peak) f.peak = *peak, f.hasPeak = true;
+        f.offset = offset.value_or(0);
+        f.amplitude = amplitude.value_or(1);  // given for standard shapes (required above); a user table's scale
+        if (!ok) return;
+        if (isPlane) {
+            LegacyPlane& lp = planes_[planeNumber];
+            if (lp.forcingLine) {
+                d_.error(loc, b.label(), "Plane " + std::to_string(planeNumber) + " already has a forcing function (line " +
+                                             std::to_string(lp.forcingLine) + "); HSM-PC allows one per plane");
+                return;
+            }
+            lp.forcingLine = b.line;
+            FrameSpec& fr = planeFrame(lp);
+            fr.direction = *direction;
+            fr.velocity = 0;  // planes start at rest (Appendix D gives no initial speed)
+            fr.forcing = f;
+            return;
+        }
+        NodeMotionSpec nm;
+        nm.node = *node;
+        nm.loc = loc;
+        nm.drive.name = name.empty() ? "Node forcing " + std::to_string(++nodeForcings_) : name;
+        nm.drive.direction = *direction;
+        nm.drive.loc = loc;
+        if (f.type == "acceleration") nm.drive.velocity = initialSpeedAlong(*node, *direction);
+        nm.drive.forcing = f;
+        sc_.model.node_motions.push_back(std::move(nm));
+    }
+
+    /// The speed of a body node along `d` at the start, from its body's velocity and angular velocity,
+    /// so that an acceleration forcing continues the node's initial motion instead of jerking it to rest.
+    double initialSpeedAlong(const std::string& ref, const Vec3d& d) const
+    {
+        const std::string bodyName = ref.substr(0, ref.find('/'));
+        for (const BodySpec& body : sc_.model.bodies) {
+            if (body.name != bodyName) continue;
+            const auto p = initialNodePosition(sc_.model, ref);
+            if (!p) return 0;
+            const Vec3d r{(*p)[0] - body.position[0], (*p)[1] - body.position[1], (*p)[2] - body.position[2]};
+            const Vec3d& w = body.angular_velocity;
+            const Vec3d v{body.velocity[0] + w[1] * r[2] - w[2] * r[1], body.velocity[1] + w[2] * r[0] - w[0] * r[2],
+                          body.velocity[2] + w[0] * r[1] - w[1] * r[0]};
+            const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            return (v[0] * d[0] + v[1] * d[1] + v[2] * d[2]) / n;
+        }
+        return 0;
     }
 
     /// The basis of the XML `hsm import` writes, so settled states are shared between the two.

@@ -297,6 +297,35 @@ private:
             bodyNode(nm.loc, label, nm.node);
             nonZero(nm.drive.direction, nm.loc, label, "direction");
             forcing(nm.drive.forcing, [&] { return forcingFunctionOf(nm.drive); });
+            heldAgainst(nm, label);
+        }
+    }
+
+    /// A node motion along a direction that a constraint of its body holds: the node's coordinate
+    /// d . p is then fixed, so it cannot follow the forcing (the integrator would fail at the start).
+    /// Decidable when the node moves with the centre of mass (the node is `cm`, or every rotation is
+    /// held): the motion is impossible if d has no component along a free translation axis.
+    void heldAgainst(const NodeMotionSpec& nm, const std::string& label)
+    {
+        const auto slash = nm.node.find('/');
+        if (slash == std::string::npos) return;
+        const std::string body = nm.node.substr(0, slash);
+        const Vec3d& d = nm.drive.direction;
+        for (const auto& c : m_.constraints) {
+            if (c.body != body) continue;
+            const bool translatesWithCm = nm.node.substr(slash + 1) == "cm" || (c.axes[3] && c.axes[4] && c.axes[5]);
+            if (!translatesWithCm) continue;
+            bool free = false;
+            std::string held;
+            static const char* names[3] = {"x", "y", "z"};
+            for (int i = 0; i < 3; ++i) {
+                if (c.axes[i]) held += std::string(held.empty() ? "" : " ") + names[i];
+                else free = free || d[i] != 0;
+            }
+            if (!free && !held.empty())
+                d_.error(nm.loc, label, "its direction " + num(d[0]) + " " + num(d[1]) + " " + num(d[2]) + " lies along the axes (" + held +
+                                            ") that constraint '" + c.name + "' holds fixed for body '" + body +
+                                            "', so the node cannot move as the forcing says");
         }
     }
 

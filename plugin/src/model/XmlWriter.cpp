@@ -34,7 +34,7 @@ std::string vec3(const Vec3d& v) { return exactNumber(v[0]) + " " + exactNumber(
 void set(XMLElement* e, const char* name, const std::string& value) { e->SetAttribute(name, value.c_str()); }
 void set(XMLElement* e, const char* name, double value) { set(e, name, exactNumber(value)); }
 
-/// The writer knows bodies, nodes, springs and constraints; anything else would be lost.
+/// The writer knows bodies, nodes, springs and the environment; anything else would be lost.
 void refuseUnwritable(const ModelSpec& m)
 {
     std::string missing;
@@ -47,12 +47,6 @@ void refuseUnwritable(const ModelSpec& m)
     note(!m.muscles.empty(), "muscles");
     note(!m.load_cells.empty(), "load cells");
     note(!m.limits.empty(), "limits");
-    note(!m.fixed_nodes.empty(), "fixed nodes");
-    note(!m.frames.empty(), "frames");
-    note(!m.planes.empty(), "planes");
-    note(!m.welds.empty(), "welds");
-    note(!m.node_motions.empty(), "node motions");
-    note(!m.loads.empty(), "loads");
     if (!missing.empty())
         throw std::invalid_argument("the XML writer cannot write " + missing + " yet; nothing was written");
 }
@@ -74,6 +68,59 @@ void addSpring(XMLElement* parent, const SpringSpec& s)
     if (!s.source.empty()) set(e, "source", s.source);
 }
 
+/// A <forcing> with every attribute the Spec holds; a user table is written inline (already filtered,
+/// so without `cfc`), which reads back to the same pairs.
+void addForcing(XMLElement* parent, const ForcingSpec& f)
+{
+    XMLElement* e = parent->InsertNewChildElement("forcing");
+    set(e, "shape", f.shape);
+    if (!f.type.empty()) set(e, "type", f.type);  // none for loads
+    set(e, "begin", f.begin);
+    if (f.hasEnd) set(e, "end", f.end);
+    if (f.hasPeak) set(e, "peak", f.peak);
+    set(e, "offset", f.offset);
+    set(e, "amplitude", f.amplitude);
+    if (!f.table.empty()) {
+        std::string t;
+        for (const auto& [time, v] : f.table) t += (t.empty() ? "" : "; ") + exactNumber(time) + " " + exactNumber(v);
+        set(e, "table", t);
+    }
+    set(e, "extrapolation", f.hold ? "hold" : "zero");
+}
+
+void addNodes(XMLElement* parent, const std::vector<NodeSpec>& nodes)
+{
+    for (const NodeSpec& n : nodes) {
+        XMLElement* ne = parent->InsertNewChildElement("node");
+        set(ne, "name", n.name);
+        set(ne, "position", vec3(n.position));
+    }
+}
+
+void addFrame(XMLElement* env, const FrameSpec& f)
+{
+    XMLElement* e = env->InsertNewChildElement("frame");
+    set(e, "name", f.name);
+    if (f.translations.empty()) {  // the reader refuses both
+        set(e, "direction", vec3(f.direction));
+        set(e, "velocity", f.velocity);
+        if (f.forcing) addForcing(e, *f.forcing);
+    }
+    for (const TranslationSpec& t : f.translations) {
+        XMLElement* te = e->InsertNewChildElement("translation");
+        set(te, "direction", vec3(t.direction));
+        set(te, "velocity", t.velocity);
+        if (t.forcing) addForcing(te, *t.forcing);
+    }
+    if (f.rotation) {
+        XMLElement* re = e->InsertNewChildElement("rotation");
+        set(re, "axis", vec3(f.rotation_axis));
+        set(re, "center", vec3(f.rotation_center));
+        addForcing(re, *f.rotation);
+    }
+    addNodes(e, f.nodes);
+}
+
 void addModel(XMLElement* root, const Scenario& sc)
 {
     const ModelSpec& m = sc.model;
@@ -91,11 +138,7 @@ void addModel(XMLElement* root, const Scenario& sc)
         set(e, "velocity", vec3(b.velocity));
         set(e, "angular_velocity", vec3(b.angular_velocity));
         if (!b.source.empty()) set(e, "source", b.source);
-        for (const NodeSpec& n : b.nodes) {
-            XMLElement* ne = e->InsertNewChildElement("node");
-            set(ne, "name", n.name);
-            set(ne, "position", vec3(n.position));
-        }
+        addNodes(e, b.nodes);
     }
     for (const SpringSpec& s : m.springs)
         if (!s.in_environment) addSpring(model, s);
@@ -104,9 +147,53 @@ void addModel(XMLElement* root, const Scenario& sc)
 void addEnvironment(XMLElement* root, const Scenario& sc)
 {
     refuseUnwritable(sc.model);
+    const ModelSpec& m = sc.model;
     XMLElement* env = root->InsertNewChildElement("environment");
-    for (const SpringSpec& s : sc.model.springs)
+    for (const FixedNodeSpec& f : m.fixed_nodes) {
+        XMLElement* e = env->InsertNewChildElement("fixed_node");
+        set(e, "name", f.name);
+        set(e, "position", vec3(f.position));
+    }
+    // Frames first and planes with `frame=` (never a plane's own <forcing>), so the frames read back
+    // in the same order whatever planes own them.
+    for (const FrameSpec& f : m.frames) addFrame(env, f);
+    for (const SpringSpec& s : m.springs)
         if (s.in_environment) addSpring(env, s);
+    for (const PlaneSpec& p : m.planes) {
+        XMLElement* e = env->InsertNewChildElement("plane");
+        set(e, "name", p.name);
+        set(e, "frame", p.frame);
+        set(e, "p1", vec3(p.p1));
+        set(e, "p2", vec3(p.p2));
+        set(e, "p3", vec3(p.p3));
+        set(e, "stiffness", p.stiffness);
+        set(e, "damping", p.damping);
+        set(e, "onset", p.onset);
+        set(e, "friction", p.friction);
+        set(e, "slip_velocity", p.slip_velocity);
+    }
+    for (const WeldSpec& w : m.welds) {
+        XMLElement* e = env->InsertNewChildElement("weld");
+        set(e, "name", w.name);
+        set(e, "body", w.body);
+        set(e, "frame", w.frame);
+    }
+    for (const NodeMotionSpec& nm : m.node_motions) {
+        XMLElement* e = env->InsertNewChildElement("node_motion");
+        set(e, "name", nm.drive.name);
+        set(e, "node", nm.node);
+        set(e, "direction", vec3(nm.drive.direction));
+        set(e, "velocity", nm.drive.velocity);
+        if (nm.drive.forcing) addForcing(e, *nm.drive.forcing);
+    }
+    for (const LoadSpec& l : m.loads) {
+        XMLElement* e = env->InsertNewChildElement("load");
+        set(e, "name", l.name);
+        set(e, "node", l.node);
+        set(e, "direction", vec3(l.direction));
+        set(e, "kind", l.moment ? "moment" : "force");
+        if (l.forcing) addForcing(e, *l.forcing);
+    }
     static const char* axisNames[6] = {"x", "y", "z", "rx", "ry", "rz"};
     for (const ConstraintSpec& c : sc.model.constraints) {
         XMLElement* e = env->InsertNewChildElement("constraint");

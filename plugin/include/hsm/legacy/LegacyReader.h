@@ -17,6 +17,14 @@
 ///    `Damping zeta` (a damping ratio), `Endpoints RB,b,k RB,b,k` (or `b,k`).
 ///  * Constraint n -> ConstraintSpec: `Applied to Rigid Body: b`, `Constrained Axes: x y z rx ry rz`
 ///    as six 0/1 flags.
+///  * Plane n -> PlaneSpec: corners `Pnt1..3` (global), `Stiffness k c` = spec 4.3.1's F = k1 x + k2 x'
+///    (N/m, N s/m); its `Secondary node`s (global positions) and its forcing function make it move with
+///    a FrameSpec of its own name. SPRING n of the environment file -> SpringSpec in the environment,
+///    endpoints `RB,b,k` or `PL,p,k` (a plane's node).
+///  * Forcing-function file: PLANE (`Element p`) -> the plane's frame gets a ForcingSpec along the
+///    global `Direction`, from rest; NODE (`Element b, k`) -> NodeMotionSpec of that node (1: the centre
+///    of mass). `Function`/`Source User`+`File`, `FFType`, `Begin`, `End`, `Peak`, `Offset`, `Amplitude`
+///    are kept as written (f = Offset + Amplitude s(t)).
 ///  * Simulation file: times, print interval, `Tolerance for Integrator` -> accuracy, `Gravity` (in g),
 ///    `Direction Vector` in earth coordinates (z up; y left) -> model frame (x, -y, -z), `Units for
 ///    Output File` Metric/English -> SI/English output (input values are SI: spec section 4.1 says the
@@ -24,8 +32,8 @@
 /// Global coordinates are HSM-PC's (x forward, y right, z down), the same as our model frame, so
 /// positions, velocities and Euler angles (yaw pitch roll, taken as degrees) are copied unchanged.
 ///
-/// Everything the reader cannot convert yet (muscles, discs, hydrodynamic elements, planes, forcing
-/// functions, initialization files, step-by-step printing) is an error naming the legacy file and
+/// Everything the reader cannot convert yet (muscles, discs, hydrodynamic elements, initialization
+/// files, step-by-step printing) is an error naming the legacy file and
 /// line, never dropped. Each element's `source` is "HSM-PC element file NAME line N" and its `loc`
 /// the legacy file and line, so the validator's messages point into the legacy files too.
 

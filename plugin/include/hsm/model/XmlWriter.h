@@ -2,11 +2,15 @@
 /// @file XmlWriter: a Scenario -> HSM XML text that XmlReader reads back into the same Scenario.
 ///
 /// Theory: the writer is the reader's inverse on the elements it knows: bodies with their nodes,
-/// springs, DOF constraints (in <model> and <environment>), and the simulation with its gravity,
-/// settle and output settings. Every attribute is written, defaults included, so a reader never
+/// springs (in <model> and <environment>), the environment's fixed nodes, frames (with their
+/// <forcing>, <translation>s, <rotation> and <node>s), planes, welds, node motions, loads and DOF
+/// constraints, and the simulation with its gravity, settle and output settings. Planes are written
+/// with `frame=` and their frames as <frame>s, never as a plane's own <forcing> or <node>s (which the
+/// reader turns into the same frame), so frames read back in the same order. A user forcing table is
+/// written inline, as already filtered, without `cfc`. Every attribute is written, defaults included, so a reader never
 /// fills in a value the writer did not state. Numbers are written with the fewest significant
 /// digits (at most 17) that read back to the same double, so write -> read is exact.
-/// A Scenario holding any other element (discs, facets, muscles, frames, planes, ...) is refused
+/// A Scenario holding any other element (discs, facets, muscles, load cells, limits) is refused
 /// with std::invalid_argument naming what cannot be written yet: nothing is dropped silently.
 
 #include "hsm/model/Spec.h"
@@ -18,7 +22,7 @@ namespace hsm {
 /// `<hsm version="1"><model ...>...</model></hsm>`: bodies, nodes and the model's springs.
 std::string writeModelXml(const Scenario& scenario);
 
-/// `<hsm version="1"><environment>...</environment></hsm>`: the environment's springs and constraints.
+/// `<hsm version="1"><environment>...</environment></hsm>`: every element of the environment.
 std::string writeEnvironmentXml(const Scenario& scenario);
 
 /// `<hsm version="1">` with an `<include>` of each non-empty file name, then the `<simulation>`.
