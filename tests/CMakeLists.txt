@@ -61,6 +61,8 @@ if(HSM_HAVE_REPORT_TEMPLATE)
     endforeach()
     add_test(NAME report_page_spring_pair_run
              COMMAND sh -c "rm -rf ${art}/spring_pair && $<TARGET_FILE:hsm_cli> run ${PROJECT_SOURCE_DIR}/examples/scenarios/spring_pair_drop.xml -o ${art}/spring_pair --report -q && ${check} ${art}/spring_pair")
+    add_test(NAME report_page_legacy_plane_run
+             COMMAND sh -c "rm -rf ${art}/plane_lift && $<TARGET_FILE:hsm_cli> run ${PROJECT_SOURCE_DIR}/tests/data/legacy/plane_lift/input.txt -o ${art}/plane_lift --report -q && ${check} ${art}/plane_lift")
     add_test(NAME report_page_hcsm_nbdl_run
              COMMAND sh -c "rm -rf ${art}/nbdl && $<TARGET_FILE:hsm_cli> run ${PROJECT_SOURCE_DIR}/examples/scenarios/nbdl-frontal-15g.xml -o ${art}/nbdl --report -q && ${check} ${art}/nbdl --channel Head.orientation.pitch")
     set_tests_properties(report_page_hcsm_nbdl_run PROPERTIES TIMEOUT 300)

@@ -125,7 +125,11 @@ try {
   const csvT = csv.col('time');
   const rowOf = (t) => { let lo = 0, hi = csvT.length - 1; while (lo < hi) { const m = (lo + hi) >> 1; if (csvT[m] < t) lo = m + 1; else hi = m; }
     for (const r of [lo - 1, lo]) if (r >= 0 && Math.abs(csvT[r] - t) <= 1e-9 * Math.max(1, Math.abs(t))) return r; return -1; };
-  const withCols = info.sources.filter((n) => ['x', 'y', 'z'].every((a) => csv.has(`${n}.position.${a}`)));
+  // Only body and frame channels are origins: a plane's "position" is its corner p1, and a plane's
+  // own frame carries the plane's name.
+  const originKind = new Map(info.channels.map((c) => [c.name, c.kind]));
+  const withCols = info.sources.filter((n) => ['x', 'y', 'z'].every((a) => csv.has(`${n}.position.${a}`) &&
+    ['body', 'frame'].includes(originKind.get(`${n}.position.${a}`))));
   const picks = [...new Set(Array.from({ length: Math.min(25, info.frameCount) }, (_, k) => Math.round(k * last / Math.max(1, Math.min(24, last)))))];
   let compared = 0; const bad = [];
   for (const f of picks) {

@@ -170,3 +170,23 @@ TEST(CliReport, VisualizeWithoutADisplaySaysWhyAndSimulatesNothing)
     EXPECT_FALSE(fs::exists(d / "out" / "results.csv"));
     EXPECT_FALSE(fs::exists(d / "out" / "scene.json"));
 }
+
+TEST(CliReport, APlaneMovingWithItsOwnFrameIsAnimatedAndRecordsAsThePlane)
+{
+    // tests/data/legacy/plane_lift: a floor plane lifted by a PLANE forcing function, converted
+    // from HSM-PC files into a plane that moves with a frame of its own name.
+    const fs::path d = scratch("plane_frame");
+    ASSERT_EQ(hsmCli("run " + kSource + "/tests/data/legacy/plane_lift/input.txt -o " + (d / "out").string() + " -q", d / "log"), 0)
+        << slurp(d / "log");
+    const Json scene = Json::parse(slurp(d / "out" / "scene.json"));
+    ASSERT_EQ(scene.at("planes").size(), 1u);
+    EXPECT_EQ(scene.at("planes")[0].at("frame"), "Floor");
+    // The plane's frame is listed as a frame (the page poses the plane with it) and has a pose track.
+    ASSERT_EQ(scene.at("frames").size(), 1u);
+    EXPECT_EQ(scene.at("frames")[0].at("name"), "Floor");
+    EXPECT_EQ(scene.at("poses").at("Floor").size(), 7 * scene.at("time").size());
+    // Its channels are the plane's (corner p1), so the element is a plane, not a frame.
+    const Json run = Json::parse(slurp(d / "out" / "run.json"));
+    EXPECT_EQ(run.at("element_kinds").at("Floor"), "plane");
+    EXPECT_EQ(run.at("element_kinds").at("Block"), "body");
+}

@@ -17,6 +17,9 @@ nlohmann::json elementKinds(const ModelSpec& m)
     const auto add = [&j](const auto& list, ElementKind k) {
         for (const auto& e : list) j[e.name] = toString(k);
     };
+    // A plane that moves with a frame of its own name records as the plane (the recorder leaves
+    // that frame out): frames first, so that the plane's entry wins.
+    add(m.frames, ElementKind::Frame);
     add(m.bodies, ElementKind::Body);
     add(m.springs, ElementKind::Spring);
     add(m.discs, ElementKind::Disc);
@@ -24,7 +27,6 @@ nlohmann::json elementKinds(const ModelSpec& m)
     add(m.planes, ElementKind::Plane);
     add(m.muscles, ElementKind::Muscle);
     add(m.load_cells, ElementKind::LoadCell);
-    add(m.frames, ElementKind::Frame);
     return j;
 }
 

@@ -177,7 +177,10 @@ void SceneRecorder::writeJson(std::ostream& out) const
         out << "]}";
     }
     out << "],\n\"frames\":[";
-    for (size_t i = 0; i < model_.frameNames().size(); ++i) out << (i ? "," : "") << "{\"name\":" << quoted(model_.frameNames()[i]) << ",\"nodes\":[]}";
+    // Every carrier that is not a model body: the declared frames, a plane's own frame (named as
+    // the plane), an embedded model's host.
+    for (size_t c = static_cast<size_t>(model_.numBodies()); c < carrierNames_.size(); ++c)
+        out << (c > static_cast<size_t>(model_.numBodies()) ? "," : "") << "{\"name\":" << quoted(carrierNames_[c]) << ",\"nodes\":[]}";
     out << "],\n\"ground_nodes\":[";
     for (size_t i = 0; i < m.fixed_nodes.size(); ++i) {
         out << (i ? "," : "") << "{\"name\":" << quoted(m.fixed_nodes[i].name) << ",\"p\":";
