@@ -41,6 +41,10 @@ add_library(hsm
   src/analysis/Nij.cpp
   src/analysis/DynamicResponseIndex.cpp
   src/analysis/CriteriaSummary.cpp
+  src/sweep/NormalQuantile.cpp
+  src/sweep/SweepDesign.cpp
+  src/sweep/SweepReader.cpp
+  src/sweep/SweepSummary.cpp
 )
 add_library(hsm::hsm ALIAS hsm)
 target_include_directories(hsm PUBLIC
@@ -55,7 +59,7 @@ set_source_files_properties(src/output/HtmlReport.cpp PROPERTIES
   COMPILE_DEFINITIONS "HSM_REPORT_TEMPLATE_BUILD_PATH=\"${HSM_REPORT_TEMPLATE}\"")
 
 add_executable(hsm_cli cli/hsm.cpp cli/Progress.cpp cli/CriteriaCommand.cpp cli/ImportCommand.cpp cli/ReportCommand.cpp
-  cli/LiveView.cpp)
+  cli/LiveView.cpp cli/RunFolder.cpp cli/SweepCommand.cpp)
 target_link_libraries(hsm_cli PRIVATE hsm CLI11::CLI11)
 target_compile_options(hsm_cli PRIVATE -Wall -Wextra)
 set_target_properties(hsm_cli PROPERTIES OUTPUT_NAME hsm)

@@ -5,7 +5,12 @@
 
 namespace hsm::cli {
 
-Progress::Progress() : enabled_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()), last_(start_) {}
+Progress::Progress() : Progress(true) {}
+
+Progress::Progress(bool allowed)
+    : enabled_(allowed && isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()), last_(start_)
+{
+}
 
 void Progress::update(double t, double tEnd)
 {

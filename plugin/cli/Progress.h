@@ -8,6 +8,8 @@ namespace hsm::cli {
 class Progress {
 public:
     Progress();
+    /// A line only if `allowed` (a sweep's variants run on several threads at once: none).
+    explicit Progress(bool allowed);
     /// Shows simulated time t of tEnd, if stderr is a terminal and a second has passed.
     void update(double t, double tEnd);
     /// Clears the line if one was shown.

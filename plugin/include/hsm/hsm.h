@@ -46,6 +46,10 @@
 #include "hsm/sim/StateFile.h"
 #include "hsm/sim/SegmentTest.h"
 #include "hsm/sim/StaticEquilibrium.h"
+#include "hsm/sweep/NormalQuantile.h"
+#include "hsm/sweep/SweepDesign.h"
+#include "hsm/sweep/SweepReader.h"
+#include "hsm/sweep/SweepSummary.h"
 
 #ifndef HSM_VERSION_STRING
 #define HSM_VERSION_STRING "0.1.0"

@@ -360,6 +360,37 @@ std::vector<ElementDef> makeSchema()
            "zero: the band is in the channel's own values; start: it is a change from the channel's value at the "
            "start time (e.g. a rotation measured from the initial posture)."},
           {"source", K::Text, "", OPT, nullptr, R::Any, "", "Where the data come from."}}},
+        {"sweep", "",
+         "The root element of a sweep file (docs/sweeps.md): a base scenario and the parameters varied over it. "
+         "`hsm sweep` runs one variant per point of the design.",
+         {{"scenario", K::Text, "", REQ, nullptr, R::Any, "",
+           "The base scenario file (XML with a <simulation>), relative to the sweep file."},
+          {"design", K::Choice, "", OPT, "full", R::Any, "full|oat|lhs",
+           "full: every combination of the parameters' values; oat: the base point, then each parameter through its "
+           "values alone; lhs: a Latin hypercube sample of the parameters' distributions."},
+          {"samples", K::Real, "", OPT, nullptr, R::Positive, "", "lhs: the number of variants N (a whole number)."},
+          {"seed", K::Text, "", OPT, "1", R::Any, "",
+           "lhs: seed of the std::mt19937_64 that draws the sample (a whole number 0 .. 2^64-1)."}}},
+        {"parameter", "sweep",
+         "One value of the base scenario to vary: the attribute `attribute` of the element `<element name=...>`, in "
+         "whichever file of the scenario holds it. Give its values as a list (`values`), a range (`from`, `to`, "
+         "`steps`) or, for design lhs, a distribution.",
+         {{"element", K::Text, "", REQ, nullptr, R::Any, "", "The element's tag, e.g. `body`, `spring`, `forcing`."},
+          {"name", K::Text, "", OPT, nullptr, R::Any, "",
+           "Its `name`, or `Parent/name` (a node: `Head/nose`); for an element without a name (a <forcing>), the name "
+           "of the nearest named element around it; empty for one that has none (<simulation>)."},
+          {"attribute", K::Text, "", REQ, nullptr, R::Any, "", "The attribute to set, one the element's table lists."},
+          {"values", K::Text, "", OPT, nullptr, R::Any, "",
+           "The values: separated by spaces for a number or a word, by `;` for other kinds (`0 0 0.1; 0 0 0.2`)."},
+          {"from", K::Real, "", OPT, nullptr, R::Any, "", "Range: first value (the attribute's unit)."},
+          {"to", K::Real, "", OPT, nullptr, R::Any, "", "Range: last value."},
+          {"steps", K::Real, "", OPT, nullptr, R::Positive, "", "Range: number of values, >= 2, evenly spaced."},
+          {"base", K::Text, "", OPT, nullptr, R::Any, "", "oat: the base value (default: the middle of the values)."},
+          {"distribution", K::Choice, "", OPT, nullptr, R::Any, "uniform|normal", "lhs: the parameter's distribution."},
+          {"low", K::Real, "", OPT, nullptr, R::Any, "", "uniform: lower end."},
+          {"high", K::Real, "", OPT, nullptr, R::Any, "", "uniform: upper end (> low)."},
+          {"mean", K::Real, "", OPT, nullptr, R::Any, "", "normal: mean."},
+          {"sd", K::Real, "", OPT, nullptr, R::Positive, "", "normal: standard deviation."}}},
     };
 }
 

@@ -7,6 +7,7 @@
 #include "hsm/model/Schema.h"
 #include "hsm/model/Validator.h"
 #include "hsm/output/NumberFormat.h"
+#include "XmlAttributes.h"
 
 #include <tinyxml2.h>
 
@@ -24,229 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using tinyxml2::XMLElement;
 
-std::vector<std::string> splitWords(const std::string& text)
-{
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string w; in >> w;) out.push_back(w);
-    return out;
-}
-
-std::string trim(const std::string& s)
-{
-    const auto b = s.find_first_not_of(" \t\r\n");
-    if (b == std::string::npos) return "";
-    const auto e = s.find_last_not_of(" \t\r\n");
-    return s.substr(b, e - b + 1);
-}
-
-bool parseReal(const std::string& word, double& out)
-{
-    if (word.empty()) return false;
-    char* end = nullptr;
-    errno = 0;
-    out = std::strtod(word.c_str(), &end);
-    return end == word.c_str() + word.size() && errno != ERANGE && std::isfinite(out);
-}
-
-/// The attributes of one XML element, parsed and checked against its ElementDef.
-class Attributes {
-public:
-    Attributes(const XMLElement& xml, const ElementDef& def, const SourceLoc& loc, Diagnostics& diags)
-        : def_(def)
-    {
-        const char* name = xml.Attribute("name");
-        label_ = name && *name ? std::string(def.tag) + " '" + name + "'" : std::string("<") + def.tag + ">";
-        for (const auto* a = xml.FirstAttribute(); a; a = a->Next()) {
-            given_.insert(a->Name());
-            const AttributeDef* ad = def.find(a->Name());
-            if (!ad) {
-                std::string known;
-                for (const auto& d : def.attributes) known += std::string(known.empty() ? "" : ", ") + d.name;
-                diags.error(loc, label_,
-                            std::string("unknown attribute '") + a->Name() + "'" +
-                                (known.empty() ? std::string(" (this element takes none)") : " (known: " + known + ")"));
-                continue;
-            }
-            parse(*ad, a->Value(), loc, diags);
-        }
-        for (const auto& ad : def.attributes) {
-            if (given_.count(ad.name)) continue;  // read, or reported as malformed: not missing
-            if (ad.required)
-                diags.error(loc, label_, std::string("missing required attribute '") + ad.name + "'");
-            else if (ad.default_text)
-                parse(ad, ad.default_text, loc, diags);
-        }
-    }
-
-    const std::string& label() const { return label_; }
-    bool has(const char* n) const { return numbers_.count(n) || text_.count(n); }
-    std::string text(const char* n) const { auto it = text_.find(n); return it == text_.end() ? "" : it->second; }
-    double real(const char* n) const { auto it = numbers_.find(n); return it == numbers_.end() ? unread(n) : it->second[0]; }
-    std::optional<double> optReal(const char* n) const
-    {
-        auto it = numbers_.find(n);
-        return it == numbers_.end() ? std::nullopt : std::optional<double>(it->second[0]);
-    }
-    Vec3d vec3(const char* n) const
-    {
-        auto it = numbers_.find(n);
-        if (it == numbers_.end()) { const double u = unread(n); return {u, u, u}; }
-        return {it->second[0], it->second[1], it->second[2]};
-    }
-    std::array<double, 2> vec2(const char* n) const
-    {
-        auto it = numbers_.find(n);
-        if (it == numbers_.end()) { const double u = unread(n); return {u, u}; }
-        return {it->second[0], it->second[1]};
-    }
-    std::vector<std::string> words(const char* n) const { return splitWords(text(n)); }
-
-private:
-    void parse(const AttributeDef& ad, const std::string& raw, const SourceLoc& loc, Diagnostics& diags)
-    {
-        const std::string value = trim(raw);
-        const std::string what = std::string("attribute '") + ad.name + "'";
-        switch (ad.kind) {
-        case ValueKind::Text:
-            if (ad.required && value.empty()) {
-                diags.error(loc, label_, what + " is empty");
-                return;
-            }
-            text_[ad.name] = value;
-            return;
-        case ValueKind::NodeRef: {
-            const auto slash = value.find('/');
-            if (slash == std::string::npos || slash == 0 || slash + 1 == value.size() ||
-                value.find('/', slash + 1) != std::string::npos) {
-                diags.error(loc, label_, what + ": '" + value + "' is not a node reference of the form Body/node");
-                return;
-            }
-            text_[ad.name] = value;
-            return;
-        }
-        case ValueKind::NodeRefList: {
-            const auto refs = splitWords(value);
-            bool ok = refs.size() == 3;
-            for (const auto& r : refs) {
-                const auto slash = r.find('/');
-                ok = ok && slash != std::string::npos && slash > 0 && slash + 1 < r.size() &&
-                     r.find('/', slash + 1) == std::string::npos;
-            }
-            if (!ok) {
-                diags.error(loc, label_, what + ": '" + value + "' is not three node references of the form Body/node");
-                return;
-            }
-            text_[ad.name] = value;
-            return;
-        }
-        case ValueKind::Choice:
-        case ValueKind::Words: {
-            const auto allowed = splitChoices(ad.choices);
-            const auto given = splitWords(value);
-            if (given.empty() || (ad.kind == ValueKind::Choice && given.size() != 1)) {
-                diags.error(loc, label_, what + ": expected " + (ad.kind == ValueKind::Choice ? "one of " : "words out of ") +
-                                             ad.choices + ", got '" + value + "'");
-                return;
-            }
-            bool ok = true;
-            for (const auto& g : given)
-                if (!allowed.empty() && !allowed.count(g)) {
-                    diags.error(loc, label_, what + ": '" + g + "' is not one of " + ad.choices);
-                    ok = false;
-                }
-            if (ok) text_[ad.name] = value;
-            return;
-        }
-        case ValueKind::Real:
-        case ValueKind::Vec2:
-        case ValueKind::Vec3: {
-            const auto ws = splitWords(value);
-            const size_t n = ad.kind == ValueKind::Real ? 1 : (ad.kind == ValueKind::Vec2 ? 2 : 3);
-            std::vector<double> xs;
-            for (const auto& w : ws) {
-                double x;
-                if (!parseReal(w, x)) {
-                    diags.error(loc, label_, what + ": '" + w + "' is not a number");
-                    return;
-                }
-                xs.push_back(x);
-            }
-            if (xs.size() != n) {
-                diags.error(loc, label_, what + ": expected " + std::to_string(n) + (n == 1 ? " number" : " numbers") +
-                                             ", got " + std::to_string(xs.size()) + " ('" + value + "')");
-                return;
-            }
-            for (double x : xs) {
-                if (ad.range == Range::Positive && !(x > 0)) {
-                    diags.error(loc, label_, what + " must be positive, got " + w0(value));
-                    return;
-                }
-                if (ad.range == Range::NonNegative && x < 0) {
-                    diags.error(loc, label_, what + " must not be negative, got " + w0(value));
-                    return;
-                }
-            }
-            numbers_[ad.name] = xs;
-            text_[ad.name] = value;
-            return;
-        }
-        }
-    }
-    static std::string w0(const std::string& v) { return v; }
-    /// Stand-in for a number that was not read: NaN if it was given but malformed, or is
-    /// required (so that no check mistakes the stand-in for a value), else 0.
-    double unread(const char* n) const
-    {
-        const AttributeDef* ad = def_.find(n);
-        return given_.count(n) || (ad && ad->required) ? std::nan("") : 0.0;
-    }
-    static std::set<std::string> splitChoices(const char* choices)
-    {
-        std::set<std::string> out;
-        std::string c = choices;
-        size_t b = 0;
-        while (!c.empty()) {
-            const auto e = c.find('|', b);
-            out.insert(c.substr(b, e == std::string::npos ? std::string::npos : e - b));
-            if (e == std::string::npos) break;
-            b = e + 1;
-        }
-        return out;
-    }
-
-    const ElementDef& def_;
-    std::string label_;
-    std::map<std::string, std::string> text_;
-    std::map<std::string, std::vector<double>> numbers_;
-    std::set<std::string> given_;
-};
-
-/// tinyxml2's error, in words: ErrorStr() is "Error=XML_ERROR_... ErrorID=14 (0xe) Line number=3: detail".
-std::string describeXmlError(const tinyxml2::XMLDocument& doc)
-{
-    const std::string raw = doc.ErrorStr();
-    const auto colon = raw.find(": ");
-    const std::string detail = colon == std::string::npos ? "" : raw.substr(colon + 2);
-    const std::string prefix = "XMLElement name=";
-    const std::string elem = detail.rfind(prefix, 0) == 0 ? "<" + detail.substr(prefix.size()) + ">" : "";
-    const std::string in = elem.empty() ? "" : " in " + elem;
-    switch (doc.ErrorID()) {
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
-        return "element " + (elem.empty() ? std::string("here") : elem) + " is not closed (its end tag is missing or misspelt)";
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
-        return "bad attribute" + in + " (given twice, value not in quotes, or '<' or '&' in a value)";
-    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "cannot read the element" + in;
-    case tinyxml2::XML_ERROR_PARSING_TEXT: return "bad text" + in + " ('<' or '&' not written as &lt; or &amp;)";
-    case tinyxml2::XML_ERROR_PARSING_CDATA: return "bad CDATA section";
-    case tinyxml2::XML_ERROR_PARSING_COMMENT: return "unterminated comment";
-    case tinyxml2::XML_ERROR_PARSING_DECLARATION: return "bad <?xml ...?> declaration";
-    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: return "unknown markup";
-    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "the file is empty";
-    case tinyxml2::XML_ERROR_PARSING: return "the document is not well-formed (cut off, or an element is not closed)";
-    default: return std::string("cannot parse the document (") + doc.ErrorName() + ")";
-    }
-}
+using namespace xml_detail;
 
 SpringType springType(const std::string& t)
 {
@@ -267,7 +46,53 @@ IntegratorKind integrator(const std::string& t)
 
 class Reader {
 public:
-    Reader(Scenario& sc, Diagnostics& diags) : sc_(sc), diags_(diags) {}
+    Reader(Scenario& sc, Diagnostics& diags, const ReadOptions& options = {})
+        : sc_(sc), diags_(diags), options_(options), matches_(options.overrides.size())
+    {
+    }
+
+    /// After the last file: each override must have matched exactly one element.
+    void checkOverrides()
+    {
+        std::string files;
+        for (const auto& f : sc_.files) files += (files.empty() ? "" : ", ") + f;
+        for (size_t i = 0; i < options_.overrides.size(); ++i) {
+            const AttributeOverride& o = options_.overrides[i];
+            const std::string what = "<" + o.element + (o.name.empty() ? "" : " name=\"" + o.name + "\"") + "> attribute '" +
+                                     o.attribute + "': ";
+            const ElementDef* def = findElementDef(o.element);
+            if (!def) {
+                diags_.error(o.loc, "<parameter>", what + "the file format has no element <" + o.element + ">");
+                continue;
+            }
+            if (!def->find(o.attribute)) {
+                std::string known;
+                for (const auto& d : def->attributes) known += std::string(known.empty() ? "" : ", ") + d.name;
+                diags_.error(o.loc, "<parameter>", what + "<" + o.element + "> has no attribute '" + o.attribute + "' (known: " + known + ")");
+                continue;
+            }
+            if (sc_.incomplete && matches_[i].empty()) continue;  // a file could not be read: it may hold the element
+            if (matches_[i].empty()) {
+                diags_.error(o.loc, "<parameter>", what + "no such element in the scenario (files read: " + files + ")");
+            } else if (matches_[i].size() > 1) {
+                std::string where;
+                for (const auto& l : matches_[i]) where += (where.empty() ? "" : ", ") + l.file + ":" + std::to_string(l.line);
+                diags_.error(o.loc, "<parameter>", what + "matches " + std::to_string(matches_[i].size()) + " elements (" + where +
+                                                       "); name one as Parent/name");
+            }
+        }
+    }
+
+    /// Whether the element at `loc` had `attribute` overridden, and by which override.
+    const AttributeOverride* overrideAt(const SourceLoc& loc, const std::string& message) const
+    {
+        for (const auto& [l, i] : applied_) {
+            const AttributeOverride& o = options_.overrides[i];
+            if (l.file == loc.file && l.line == loc.line && message.find("attribute '" + o.attribute + "'") != std::string::npos)
+                return &o;
+        }
+        return nullptr;
+    }
 
     void readFile(const std::string& path, const SourceLoc& includedFrom)
     {
@@ -290,6 +115,7 @@ public:
             return;
         }
         sc_.files.push_back(path);
+        applyOverrides(doc, path);
         active_.insert(canon);
         readDocument(doc, path, fs::path(path).parent_path().string());
         active_.erase(canon);
@@ -300,10 +126,39 @@ public:
         tinyxml2::XMLDocument doc;
         doc.Parse(xml.c_str(), xml.size());
         sc_.files.push_back(name);
+        applyOverrides(doc, name);
         readDocument(doc, name, baseDir);
     }
 
 private:
+    /// Writes the overrides into the parsed document, before anything of it is read.
+    void applyOverrides(tinyxml2::XMLDocument& doc, const std::string& file)
+    {
+        if (options_.overrides.empty() || doc.Error()) return;
+        applyOverrides(doc.RootElement(), "", file);
+    }
+
+    /// `ancestor`: the name of the nearest named element above `first` and its siblings.
+    void applyOverrides(XMLElement* first, const std::string& ancestor, const std::string& file)
+    {
+        for (XMLElement* e = first; e; e = e->NextSiblingElement()) {
+            const char* own = e->Attribute("name");
+            const std::string address = own ? std::string(own) : ancestor;
+            for (size_t i = 0; i < options_.overrides.size(); ++i) {
+                const AttributeOverride& o = options_.overrides[i];
+                if (o.element != e->Name()) continue;
+                if (!(o.name == address || (own && !ancestor.empty() && o.name == ancestor + "/" + own))) continue;
+                const ElementDef* def = findElementDef(o.element);
+                if (!def || !def->find(o.attribute)) continue;  // reported by checkOverrides()
+                const SourceLoc at{file, e->GetLineNum()};
+                matches_[i].push_back(at);
+                applied_.emplace_back(at, i);
+                e->SetAttribute(o.attribute.c_str(), o.value.c_str());
+            }
+            applyOverrides(e->FirstChildElement(), own ? std::string(own) : ancestor, file);
+        }
+    }
+
     void readDocument(tinyxml2::XMLDocument& doc, const std::string& file, const std::string& dir)
     {
         if (doc.Error()) {
@@ -969,8 +824,32 @@ private:
 
     Scenario& sc_;
     Diagnostics& diags_;
+    const ReadOptions& options_;
+    std::vector<std::vector<SourceLoc>> matches_;           ///< per override: the elements it matched
+    std::vector<std::pair<SourceLoc, size_t>> applied_;     ///< element, override index
     std::set<std::string> active_;
 };
+
+/// Reads with `options`; a diagnostic about an overridden value says where the value came from.
+template <class ReadFn>
+Scenario readWithOverrides(Diagnostics& diags, const ReadOptions& options, ReadFn read)
+{
+    Scenario sc;
+    Diagnostics local;
+    Reader reader(sc, local, options);
+    read(reader);
+    reader.checkOverrides();
+    for (const Diagnostic& d : local.items()) {
+        std::string message = d.message;
+        if (const AttributeOverride* o = reader.overrideAt(d.loc, d.message))
+            message += o->loc.file.empty() ? std::string(" (the value is an override: '") + o->value + "')"
+                                           : " (the value '" + o->value + "' is set by " + o->loc.file + ":" +
+                                                 std::to_string(o->loc.line) + ")";
+        if (d.severity == Severity::Error) diags.error(d.loc, d.element, message);
+        else diags.warning(d.loc, d.element, message);
+    }
+    return sc;
+}
 
 }  // namespace
 
@@ -981,12 +860,15 @@ Scenario readScenarioFile(const std::string& path, Diagnostics& diags)
     return sc;
 }
 
-Scenario readScenarioString(const std::string& xml, const std::string& name, Diagnostics& diags,
-                            const std::string& baseDir)
+Scenario readScenarioFile(const std::string& path, Diagnostics& diags, const ReadOptions& options)
 {
-    Scenario sc;
-    Reader(sc, diags).readText(xml, name, baseDir);
-    return sc;
+    return readWithOverrides(diags, options, [&](Reader& r) { r.readFile(path, SourceLoc{}); });
+}
+
+Scenario readScenarioString(const std::string& xml, const std::string& name, Diagnostics& diags,
+                            const std::string& baseDir, const ReadOptions& options)
+{
+    return readWithOverrides(diags, options, [&](Reader& r) { r.readText(xml, name, baseDir); });
 }
 
 namespace {
@@ -1004,6 +886,13 @@ Scenario loadScenario(const std::string& path, Diagnostics* warnings)
 {
     Diagnostics d;
     Scenario sc = readScenarioFile(path, d);
+    return finish(std::move(sc), d, warnings);
+}
+
+Scenario loadScenario(const std::string& path, const ReadOptions& options, Diagnostics* warnings)
+{
+    Diagnostics d;
+    Scenario sc = readScenarioFile(path, d, options);
     return finish(std::move(sc), d, warnings);
 }
 

@@ -9,21 +9,49 @@
 #include "hsm/model/Spec.h"
 
 #include <string>
+#include <vector>
 
 namespace hsm {
+
+/// One attribute value that replaces what the files say (a sweep's parameter at one value).
+///
+/// Theory: an element matches when its tag is `element` and its address is `name`. An element's
+/// address is its own `name` attribute, or, for an element without one (a <forcing>, <gravity>,
+/// <simulation>), the `name` of its nearest named ancestor ("" if none); an element with a name
+/// that has a named ancestor also answers to "Ancestor/name" (a node: "Head/nose"). The override
+/// is written into the parsed XML before the element is read, in whichever file (or included file)
+/// holds it, so the value is parsed and checked exactly as if the file said it. It must match
+/// exactly one element of the whole scenario, and `attribute` must be one of the Schema's
+/// attributes of `element`; otherwise the error is reported at `loc` (the sweep file's line).
+struct AttributeOverride {
+    std::string element;    ///< tag, e.g. "body"
+    std::string name;       ///< address, e.g. "Head" or "Head/nose"
+    std::string attribute;  ///< e.g. "mass"
+    std::string value;      ///< the attribute's text, e.g. "4.5" or "0 0 0.1"
+    SourceLoc loc;          ///< where the override was asked for (sweep file and line)
+};
+
+/// What the reader does besides reading the files as they are.
+struct ReadOptions {
+    std::vector<AttributeOverride> overrides;
+};
 
 /// Reads `path` and the files it includes. Problems are appended to `diags`;
 /// the returned Scenario holds whatever could be read.
 Scenario readScenarioFile(const std::string& path, Diagnostics& diags);
+/// The same, with `options.overrides` applied; an error in an overridden value names the
+/// element's file and line and the override's.
+Scenario readScenarioFile(const std::string& path, Diagnostics& diags, const ReadOptions& options);
 
 /// Reads XML text; `name` stands for the file in messages and `baseDir`
 /// resolves <include file=...>.
 Scenario readScenarioString(const std::string& xml, const std::string& name, Diagnostics& diags,
-                            const std::string& baseDir = ".");
+                            const std::string& baseDir = ".", const ReadOptions& options = {});
 
 /// Reads and validates; throws InputError listing every error. Warnings are
 /// appended to `warnings` if given.
 Scenario loadScenario(const std::string& path, Diagnostics* warnings = nullptr);
+Scenario loadScenario(const std::string& path, const ReadOptions& options, Diagnostics* warnings = nullptr);
 Scenario loadScenarioString(const std::string& xml, const std::string& name = "<string>",
                             Diagnostics* warnings = nullptr);
 
