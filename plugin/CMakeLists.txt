@@ -45,6 +45,7 @@ add_library(hsm
   src/sweep/SweepDesign.cpp
   src/sweep/SweepReader.cpp
   src/sweep/SweepSummary.cpp
+  src/sweep/Sensitivity.cpp
 )
 add_library(hsm::hsm ALIAS hsm)
 target_include_directories(hsm PUBLIC

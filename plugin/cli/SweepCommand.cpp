@@ -101,6 +101,15 @@ bool parseShard(const std::string& s, int& k, int& n)
 
 }  // namespace
 
+/// sensitivity.csv beside summary.csv (hsm/sweep/Sensitivity.h); false after saying why not.
+bool writeSensitivity(const fs::path& dir, const SweepTable& table)
+{
+    std::ofstream f(dir / "sensitivity.csv", std::ios::binary);
+    writeSensitivityCsv(f, sweepSensitivity(table));
+    if (!f) std::cerr << "hsm: cannot write '" << (dir / "sensitivity.csv").string() << "'\n";
+    return static_cast<bool>(f);
+}
+
 int sweepCommand(const SweepOptions& opt)
 {
     SweepSpec spec;
@@ -257,6 +266,9 @@ int sweepCommand(const SweepOptions& opt)
             return kIoError;
         }
     }
+    // A shard holds part of the design: its sensitivity comes with sweep-merge.
+    fs::remove(out / "sensitivity.csv", ec);
+    if (shardN == 1 && !writeSensitivity(out, table)) return kIoError;
     if (!opt.quiet || failed)
         std::cout << "hsm sweep: " << mine.size() - failed << " ok, " << failed << " failed; summary in "
                   << (out / "summary.csv").string() << "\n";
@@ -320,6 +332,7 @@ int sweepMergeCommand(const std::vector<std::string>& dirs, const std::string& o
     writeSweepSummaryCsv(s, merged);
     std::ofstream d(fs::path(outDir) / "design.txt");
     d << designText(*design, "(merged)");
+    if (!writeSensitivity(outDir, merged)) return kIoError;
     if (!s || !d) {
         std::cerr << "hsm: cannot write in '" << outDir << "'\n";
         return kIoError;

@@ -169,9 +169,14 @@ TEST_F(CliSweep, ThreeShardsMergedAreTheWholeSweep)
         EXPECT_EQ(rc, k == 2 ? 3 : 0) << slurp(dir_ / ("shard" + std::to_string(k) + ".txt"));
         dirs += " " + o.string();
         EXPECT_EQ(lines(slurp(o / "summary.csv")).size(), 3u);  // header and variants k-1, k+2
+        EXPECT_FALSE(fs::exists(o / "sensitivity.csv"));           // a shard is part of the design
     }
     ASSERT_EQ(hsmCli("sweep-merge" + dirs + " -o " + (dir_ / "merged").string(), dir_ / "merge.txt"), 0) << slurp(dir_ / "merge.txt");
     EXPECT_EQ(slurp(dir_ / "merged" / "summary.csv"), slurp(dir_ / "whole" / "summary.csv"));
+    // The merge computes the sensitivity the whole sweep does, from the same rows.
+    ASSERT_TRUE(fs::exists(dir_ / "whole" / "sensitivity.csv"));
+    EXPECT_EQ(slurp(dir_ / "merged" / "sensitivity.csv"), slurp(dir_ / "whole" / "sensitivity.csv"));
+    EXPECT_EQ(lines(slurp(dir_ / "whole" / "sensitivity.csv")).front(), "output,parameter,method,value,r2,rows");
     // Two shards are not the design: the merge names what is missing and writes nothing.
     EXPECT_EQ(hsmCli("sweep-merge " + (dir_ / "shard1").string() + " " + (dir_ / "shard2").string() + " -o " +
                          (dir_ / "merged2").string(), dir_ / "merge2.txt"), 1);

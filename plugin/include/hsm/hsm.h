@@ -47,6 +47,7 @@
 #include "hsm/sim/SegmentTest.h"
 #include "hsm/sim/StaticEquilibrium.h"
 #include "hsm/sweep/NormalQuantile.h"
+#include "hsm/sweep/Sensitivity.h"
 #include "hsm/sweep/SweepDesign.h"
 #include "hsm/sweep/SweepReader.h"
 #include "hsm/sweep/SweepSummary.h"
