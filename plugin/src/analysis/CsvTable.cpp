@@ -9,29 +9,6 @@ namespace hsm {
 
 namespace {
 
-std::vector<std::string> splitFields(const std::string& line)
-{
-    std::vector<std::string> out;
-    std::string cell;
-    bool quoted = false;
-    for (size_t i = 0; i < line.size(); ++i) {
-        const char c = line[i];
-        if (quoted) {
-            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-                cell += '"';
-                ++i;
-            } else if (c == '"') quoted = false;
-            else cell += c;
-        } else if (c == '"') quoted = true;
-        else if (c == ',') {
-            out.push_back(cell);
-            cell.clear();
-        } else cell += c;
-    }
-    out.push_back(cell);
-    return out;
-}
-
 std::string trim(const std::string& s)
 {
     const auto b = s.find_first_not_of(" \t\r");
@@ -69,7 +46,7 @@ CsvTable readCsvTable(const std::string& path)
         ++lineNo;
         const std::string s = trim(line);
         if (s.empty() || s[0] == '#') continue;
-        std::vector<std::string> f = splitFields(s);
+        std::vector<std::string> f = splitCsvRecord(s);
         for (auto& x : f) x = trim(x);
         if (!haveHeader) {
             t.names = f;
@@ -94,6 +71,44 @@ CsvTable readCsvTable(const std::string& path)
     if (!haveHeader) throw std::runtime_error(path + ": no header line");
     if (t.columns.empty() || t.columns[0].empty()) throw std::runtime_error(path + ": no data rows");
     return t;
+}
+
+std::string joinCsvRecord(const std::vector<std::string>& fields)
+{
+    std::string out;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (i) out += ',';
+        const std::string& f = fields[i];
+        if (f.find_first_of(",\"\r\n") == std::string::npos) {
+            out += f;
+            continue;
+        }
+        out += '"';
+        for (char c : f) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+        out += '"';
+    }
+    return out;
+}
+
+std::vector<std::string> splitCsvRecord(const std::string& line)
+{
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted) {
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
+            else if (c == '"') quoted = false;
+            else out.back() += c;
+        } else if (c == '"') {
+            quoted = true;
+        } else if (c == ',') {
+            out.emplace_back();
+        } else {
+            out.back() += c;
+        }
+    }
+    return out;
 }
 
 }  // namespace hsm

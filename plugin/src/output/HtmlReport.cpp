@@ -68,28 +68,6 @@ Json readJson(const fs::path& p, const char* format)
     return j;
 }
 
-/// The fields of one CSV line; fields may be quoted, with "" for a quote inside.
-std::vector<std::string> csvFields(const std::string& line)
-{
-    std::vector<std::string> f(1);
-    bool inQuotes = false;
-    for (size_t i = 0; i < line.size(); ++i) {
-        const char c = line[i];
-        if (inQuotes) {
-            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') f.back() += '"', ++i;
-            else if (c == '"') inQuotes = false;
-            else f.back() += c;
-        } else if (c == '"') {
-            inQuotes = true;
-        } else if (c == ',') {
-            f.emplace_back();
-        } else if (c != '\r') {
-            f.back() += c;
-        }
-    }
-    return f;
-}
-
 struct ChannelInfo {
     std::string name, unit, description;
 };
@@ -102,8 +80,9 @@ std::vector<ChannelInfo> readChannels(const fs::path& p)
     int lineNo = 0;
     while (std::getline(in, line)) {
         ++lineNo;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty()) continue;
-        const auto f = csvFields(line);
+        const auto f = splitCsvRecord(line);
         if (lineNo == 1) {
             if (f.size() < 3 || f[0] != "name" || f[1] != "unit")
                 throw std::runtime_error(p.string() + ":1: expected the header 'name,unit,description'");

@@ -42,44 +42,6 @@ std::map<std::string, std::string> criteriaResultColumns(const CriteriaSummary& 
     return out;
 }
 
-std::string joinCsvRecord(const std::vector<std::string>& fields)
-{
-    std::string out;
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-        if (i) out += ',';
-        const std::string& f = fields[i];
-        if (f.find_first_of(",\"\r\n") == std::string::npos) {
-            out += f;
-            continue;
-        }
-        out += '"';
-        for (char c : f) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-        out += '"';
-    }
-    return out;
-}
-
-std::vector<std::string> splitCsvRecord(const std::string& line)
-{
-    std::vector<std::string> out(1);
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        const char c = line[i];
-        if (quoted) {
-            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-            else if (c == '"') quoted = false;
-            else out.back() += c;
-        } else if (c == '"') {
-            quoted = true;
-        } else if (c == ',') {
-            out.emplace_back();
-        } else {
-            out.back() += c;
-        }
-    }
-    return out;
-}
-
 void writeSweepSummaryCsv(std::ostream& out, const SweepTable& table)
 {
     std::set<std::string> others;

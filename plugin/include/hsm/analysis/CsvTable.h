@@ -25,4 +25,10 @@ struct CsvTable {
 /// "path:line: column 'name': 'text' is not a number" or "path: no data rows".
 CsvTable readCsvTable(const std::string& path);
 
+/// One CSV record's fields, RFC 4180 quoting: a field may be quoted ("..."), with "" for a quote
+/// inside. The line must not end in its line break.
+std::vector<std::string> splitCsvRecord(const std::string& line);
+/// The record text of `fields`: a field holding ',', '"' or a line break is quoted.
+std::string joinCsvRecord(const std::vector<std::string>& fields);
+
 }  // namespace hsm

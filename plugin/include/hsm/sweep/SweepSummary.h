@@ -9,6 +9,7 @@
 /// Numbers as formatNumber(x, 9). Fields holding ',', '"' or a line break are quoted (RFC 4180).
 
 #include "hsm/analysis/CriteriaSummary.h"
+#include "hsm/analysis/CsvTable.h"  // splitCsvRecord, joinCsvRecord
 
 #include <iosfwd>
 #include <map>
@@ -42,9 +43,5 @@ void writeSweepSummaryCsv(std::ostream& out, const SweepTable& table);
 /// Reads a summary.csv written by writeSweepSummaryCsv; throws std::runtime_error naming the
 /// file and line of what is wrong.
 SweepTable readSweepSummaryCsv(const std::string& path);
-
-/// One CSV record's fields (RFC 4180 quoting), and the record text of fields.
-std::vector<std::string> splitCsvRecord(const std::string& line);
-std::string joinCsvRecord(const std::vector<std::string>& fields);
 
 }  // namespace hsm
