@@ -1,17 +1,17 @@
 <?xml version="1.0"?>
 <!-- A settled state written by hsm settle; not to be edited. -->
-<hsm_state version="1" fingerprint="1da095980cf8a533" model="" time="0" method="dynamic" settle_time="2.1099999999999999" scenario="examples/scenarios/nbdl-frontal-15g-hill.xml" nq="59" nu="51" nz="156">
+<hsm_state version="1" fingerprint="953f7316aefc4075" model="" time="0" method="dynamic" settle_time="1.95" scenario="examples/scenarios/nbdl-frontal-15g-hill.xml" nq="59" nu="51" nz="156">
   <q>
-      0.98101344901477239 -7.5324593240885339e-07 -0.19393971447652403 -8.1073186720020026e-08 0.04546501514644416 -2.3149933866411421e-07
-      -0.52362596622539437 0.98228783661810493 -8.3645014209360184e-07 -0.18737824365176517 -1.2799616751281826e-07 -0.011099842427174999
-      -1.1768205627214429e-07 -0.46474008452800991 0.98108360613106471 -8.5127844964686368e-07 -0.19358449772620226 -5.4093310732489912e-08
-      -0.013433292179436786 -9.5257553658434508e-08 -0.45100861646896484 0.98387258335024674 -7.626062867281605e-07 -0.17887073473062026
-      -4.5350841611043155e-08 -0.01907628545389968 -6.6867495349368501e-08 -0.43705942269888332 0.98589700758445797 -6.4762401142143385e-07
-      -0.16735319073389082 -2.7085611794001045e-08 -0.02694900074725539 -4.145297532358701e-08 -0.42323852730503719 0.99003243631917115
-      -5.0611022811307048e-07 -0.14083953657084528 1.0510901259600046e-08 -0.036776443650975203 -1.698765469274198e-08 -0.40587567781972023
-      0.99522079023182208 -2.4430649321640176e-07 -0.097650287684816858 1.1374608718358614e-08 -0.045870039742260803 -2.6773374819341941e-09
-      -0.38956121446909719 0.99858383796713068 -5.2064981325367213e-08 -0.053200738537961652 1.9434258928134982e-08 -0.052945834452880217
-      6.9709072849981362e-10 -0.37416455613130528 0 0 3.7010271575547972e-18
+      0.984177558167046 -1.7271806397966141e-05 -0.17718502641222345 -1.0818862007734067e-05 0.040630719605729462 -5.7994376967191304e-06
+      -0.52706704040380359 0.98550513830068975 -2.0175775781339954e-05 -0.16964557758934892 -1.1521461319279596e-05 -0.013857427397454682
+      -2.4073282494164807e-06 -0.46624635679934578 0.98463264207935908 -1.5852866944375213e-05 -0.17463836876292807 -3.9836160158626154e-06
+      -0.015642049050894988 -1.5792115221795427e-06 -0.45239786422447714 0.98692607207367689 -1.2613061279641446e-05 -0.16117359623353414
+      -3.2586353439089015e-06 -0.020738382225850383 -1.0405737541090482e-06 -0.43820585889988467 0.98856091098571652 -1.0194636613635789e-05
+      -0.15082216422394515 -2.3692019133562093e-06 -0.028102952703867815 -6.0466114426316507e-07 -0.42406296640298102 0.99182842705547281
+      -7.3458980321805289e-06 -0.12757888260851255 -1.031798997992783e-06 -0.037344916926431777 -2.1188053836975077e-07 -0.40634550262428137
+      0.99603034846815508 -3.5868774515469829e-06 -0.089014296096752127 -5.3304971422920367e-07 -0.046075088086703714 -5.2945364825267009e-11
+      -0.38976978734903506 0.99880498614170299 -4.0770170284698124e-07 -0.048873302086114852 1.2425702144303476e-07 -0.05297729242648324
+      2.768820087679435e-08 -0.3742549210428775 0 0 3.7010271575547972e-18
     </q>
   <u>
       0 0 0 0 0 0
@@ -26,102 +26,102 @@
     </u>
   <z>
       0 0 0 0 0 0
-      0.07274870791578314 0.072754340620929669 0.1406201182634822 0.14062493228055695 0.0087609159801098624 0.0087644851464976359
-      0.010000000116964964 0 0.010000000116964964 0 0.010000000028682048 0
-      0.010000000028682048 0 0.010000000008289657 0 0.010000000008289657 0
-      0.010000000023894479 0 0.010000000023894479 0 0.01 0
-      0.01 0 0.010000000003207579 0 0.010000000003207579 0
+      0.064227263935079382 0.064324332937837125 0.11692965552409629 0.11701525848409222 0 0
+      0.010000000551841895 0 0.010000000551841895 0 0.010000000129393682 0
+      0.010000000129393682 0 0.010000000033210004 0 0.010000000033210004 0
+      0.010000000113710966 0 0.010000000113710966 0 0.010000000000729609 0
+      0.010000000000729609 0 0.010000000024520022 0 0.010000000024520022 0
       0.01 0 0.01 0 0.01 0
       0.01 0 0.01 0 0.01 0
-      0.01 0 0.01 0 0.010000000004945761 0
-      0.010000000004945761 0 0.010000000012833516 0 0.010000000012833516 0
-      0.038356491444479973 0 0.038356383118260264 0 0.05636338300063734 0
-      0.056363291290368801 0 0.010000000030578632 0 0.010000000030578632 0
-      0.010000000027599836 0 0.010000000027599836 0 0.010000000000178188 0
-      0.010000000000178188 0 0.01 0 0.01 0
-      0.012363335167200527 0 0.012363152094596703 0 0.025876671241237194 0
-      0.025876625179661664 0 0.01 0 0.01 0
-      0.010000000008298465 0 0.010000000008298465 0 0.010000000102062024 0
-      0.010000000102062024 0 0.010000000040080058 0 0.010000000040080058 0
+      0.01 0 0.01 0 0.010000000016353643 0
+      0.010000000016353643 0 0.010000000057401025 0 0.010000000057401025 0
+      0.036559567169213832 0 0.036555939504005618 0 0.053124649442875933 0
+      0.053114967795900823 0 0.010000000145758987 0 0.010000000145758987 0
+      0.010000000152585755 0 0.010000000152585755 0 0.01 0
+      0.01 0 0.01 0 0.01 0
+      0.012541412860100463 0 0.012531961349583887 0 0.024721595461956188 0
+      0.024718519510899088 0 0.01 0 0.01 0
+      0.010000000039755324 0 0.010000000039755324 0 0.010000003038501274 0
+      0.010000003038501624 0 0.010000000174590457 0 0.010000000174590457 0
       0.01 0 0.01 0 0.01 0
       0.01 0 0.01 0 0.01 0
-      0.010000000104258343 0 0.010000000104258343 0 0.056860534696322448 0
-      0.05686041811288859 0 0.072060438824131851 0 0.072060347088816534 0
-      0.043138098867434742 0 0.043138243183357475 0 0.045594853038892331 0
-      0.045594910181359645 0 0.01827178671767718 0 0.018271778024645614 0
+      0.010000001786013391 0 0.010000001786013291 0 0.053543059480577575 0
+      0.053537079497745187 0 0.067348983444773455 0 0.067346455647429415 0
+      0.040386809803980996 0 0.040381790381500395 0 0.043381724316402394 0
+      0.043374932951922206 0 0.018038530225207874 0 0.018036007577772208 0
       0.01 0 0.01 0 0.01 0
-      0.01 0 0.010000000000425452 0 0.010000000000425452 0
+      0.01 0 0.010000000011590201 0 0.010000000011590201 0
     </z>
-  <muscle name="Geniohyoid R" passive="false" hold_stimulus="0.010000000116964964" control_length="0.040764819163035412"/>
-  <muscle name="Geniohyoid L" passive="false" hold_stimulus="0.010000000116964964" control_length="0.040764817522679873"/>
-  <muscle name="Mylohyoid_Ant R" passive="false" hold_stimulus="0.010000000028682048" control_length="0.022210446478481791"/>
-  <muscle name="Mylohyoid_Ant L" passive="false" hold_stimulus="0.010000000028682048" control_length="0.022210463425178024"/>
-  <muscle name="Mylohyoid_Post R" passive="false" hold_stimulus="0.010000000008289657" control_length="0.041666334662806274"/>
-  <muscle name="Mylohyoid_Post L" passive="false" hold_stimulus="0.010000000008289657" control_length="0.041666349661369582"/>
-  <muscle name="Omo_hyoid R" passive="false" hold_stimulus="0.010000000023894479" control_length="0.057688476162892258"/>
-  <muscle name="Omo_hyoid L" passive="false" hold_stimulus="0.010000000023894479" control_length="0.057688428348090785"/>
-  <muscle name="SternoThyroid R" passive="false" hold_stimulus="0.01" control_length="0.071700569856862933"/>
-  <muscle name="SternoThyroid L" passive="false" hold_stimulus="0.01" control_length="0.071700530176310187"/>
-  <muscle name="Sterno_hyoid R" passive="false" hold_stimulus="0.010000000003207579" control_length="0.086177634778353301"/>
-  <muscle name="Sterno_hyoid L" passive="false" hold_stimulus="0.010000000003207579" control_length="0.086177613072499534"/>
-  <muscle name="Stylohyoid_Med R" passive="false" hold_stimulus="0.01" control_length="0.061734873063565544"/>
-  <muscle name="Stylohyoid_Med L" passive="false" hold_stimulus="0.01" control_length="0.061734885240662868"/>
-  <muscle name="Stylohyoid_Lat R" passive="false" hold_stimulus="0.01" control_length="0.067653287724880037"/>
-  <muscle name="Stylohyoid_Lat L" passive="false" hold_stimulus="0.01" control_length="0.067653299791758631"/>
-  <muscle name="cleid_mast R" passive="false" hold_stimulus="0.01" control_length="0.13995533815609887"/>
-  <muscle name="cleid_mast L" passive="false" hold_stimulus="0.01" control_length="0.13995516705598982"/>
-  <muscle name="cleid_occ R" passive="false" hold_stimulus="0.01" control_length="0.16680370795872054"/>
-  <muscle name="cleid_occ L" passive="false" hold_stimulus="0.01" control_length="0.16680354394908559"/>
-  <muscle name="digastric_ant R" passive="false" hold_stimulus="0.010000000004945761" control_length="0.013872878769493819"/>
-  <muscle name="digastric_ant L" passive="false" hold_stimulus="0.010000000004945761" control_length="0.013872899511425413"/>
-  <muscle name="digastric_post R" passive="false" hold_stimulus="0.010000000012833516" control_length="0.053392017959250873"/>
-  <muscle name="digastric_post L" passive="false" hold_stimulus="0.010000000012833516" control_length="0.053392029156290738"/>
-  <muscle name="iliocost_cerv_c5rib R" passive="false" hold_stimulus="0.038356491444479973" control_length="0.11070400092853691"/>
-  <muscle name="iliocost_cerv_c5rib L" passive="false" hold_stimulus="0.038356383118260264" control_length="0.11070394888663698"/>
-  <muscle name="levator_scap R" passive="false" hold_stimulus="0.05636338300063734" control_length="0.1389350938412828"/>
-  <muscle name="levator_scap L" passive="false" hold_stimulus="0.056363291290368801" control_length="0.13893495856903157"/>
-  <muscle name="long_cap_sklc4 R" passive="false" hold_stimulus="0.010000000030578632" control_length="0.075763039518142977"/>
-  <muscle name="long_cap_sklc4 L" passive="false" hold_stimulus="0.010000000030578632" control_length="0.075763020469193199"/>
-  <muscle name="long_col_c1c5 R" passive="false" hold_stimulus="0.010000000027599836" control_length="0.070172936394101715"/>
-  <muscle name="long_col_c1c5 L" passive="false" hold_stimulus="0.010000000027599836" control_length="0.070172903319337607"/>
-  <muscle name="long_col_c1thx R" passive="false" hold_stimulus="0.010000000000178188" control_length="0.16778132650683278"/>
-  <muscle name="long_col_c1thx L" passive="false" hold_stimulus="0.010000000000178188" control_length="0.16778131295458362"/>
-  <muscle name="long_col_c5thx R" passive="false" hold_stimulus="0.01" control_length="0.10765465339752822"/>
-  <muscle name="long_col_c5thx L" passive="false" hold_stimulus="0.01" control_length="0.10765460955576814"/>
-  <muscle name="longissi_cap_sklc6 R" passive="false" hold_stimulus="0.012363335167200527" control_length="0.098144568920791889"/>
-  <muscle name="longissi_cap_sklc6 L" passive="false" hold_stimulus="0.012363152094596703" control_length="0.098144514137622735"/>
-  <muscle name="longissi_cerv_c4thx R" passive="false" hold_stimulus="0.025876671241237194" control_length="0.17816339490429767"/>
-  <muscle name="longissi_cerv_c4thx L" passive="false" hold_stimulus="0.025876625179661664" control_length="0.17816333337122636"/>
-  <muscle name="obl_cap_inf R" passive="false" hold_stimulus="0.01" control_length="0.052675258299458454"/>
-  <muscle name="obl_cap_inf L" passive="false" hold_stimulus="0.01" control_length="0.052675250329926787"/>
-  <muscle name="obl_cap_sup R" passive="false" hold_stimulus="0.010000000008298465" control_length="0.043951376549022994"/>
-  <muscle name="obl_cap_sup L" passive="false" hold_stimulus="0.010000000008298465" control_length="0.043951379521609275"/>
-  <muscle name="rectcap_post_maj R" passive="false" hold_stimulus="0.010000000102062024" control_length="0.054452401493218797"/>
-  <muscle name="rectcap_post_maj L" passive="false" hold_stimulus="0.010000000102062024" control_length="0.054452405143591467"/>
-  <muscle name="rectcap_post_min R" passive="false" hold_stimulus="0.010000000040080058" control_length="0.033855092490641697"/>
-  <muscle name="rectcap_post_min L" passive="false" hold_stimulus="0.010000000040080058" control_length="0.033855096037513341"/>
-  <muscle name="scalenus_ant R" passive="false" hold_stimulus="0.01" control_length="0.094269543311396684"/>
-  <muscle name="scalenus_ant L" passive="false" hold_stimulus="0.01" control_length="0.094269460862382651"/>
-  <muscle name="scalenus_med R" passive="false" hold_stimulus="0.01" control_length="0.10780671233411769"/>
-  <muscle name="scalenus_med L" passive="false" hold_stimulus="0.01" control_length="0.10780659748871245"/>
-  <muscle name="scalenus_post R" passive="false" hold_stimulus="0.01" control_length="0.12933047932142513"/>
-  <muscle name="scalenus_post L" passive="false" hold_stimulus="0.01" control_length="0.12933040792882444"/>
-  <muscle name="semi_cap_sklc5 R" passive="false" hold_stimulus="0.010000000104258343" control_length="0.10597955737346498"/>
-  <muscle name="semi_cap_sklc5 L" passive="false" hold_stimulus="0.010000000104258343" control_length="0.10597953761019928"/>
-  <muscle name="semi_cap_sklthx R" passive="false" hold_stimulus="0.056860534696322448" control_length="0.14686453027211685"/>
-  <muscle name="semi_cap_sklthx L" passive="false" hold_stimulus="0.05686041811288859" control_length="0.146864439713358"/>
-  <muscle name="semi_cerv_c3thx R" passive="false" hold_stimulus="0.072060438824131851" control_length="0.098805510087695045"/>
-  <muscle name="semi_cerv_c3thx L" passive="false" hold_stimulus="0.072060347088816534" control_length="0.0988054749416407"/>
-  <muscle name="splen_cap_sklc6 R" passive="false" hold_stimulus="0.043138098867434742" control_length="0.12165885957000575"/>
-  <muscle name="splen_cap_sklc6 L" passive="false" hold_stimulus="0.043138243183357475" control_length="0.12165884861608985"/>
-  <muscle name="splen_cap_sklthx R" passive="false" hold_stimulus="0.045594853038892331" control_length="0.18314860683474052"/>
-  <muscle name="splen_cap_sklthx L" passive="false" hold_stimulus="0.045594910181359645" control_length="0.18314854063769581"/>
-  <muscle name="splen_cerv_c3thx R" passive="false" hold_stimulus="0.01827178671767718" control_length="0.20879130827180947"/>
-  <muscle name="splen_cerv_c3thx L" passive="false" hold_stimulus="0.018271778024645614" control_length="0.20879125279943889"/>
-  <muscle name="stern_mast R" passive="false" hold_stimulus="0.01" control_length="0.16291036847944407"/>
-  <muscle name="stern_mast L" passive="false" hold_stimulus="0.01" control_length="0.16291029249444569"/>
-  <muscle name="trap_acr R" passive="false" hold_stimulus="0.01" control_length="0.17336019549173531"/>
-  <muscle name="trap_acr L" passive="false" hold_stimulus="0.01" control_length="0.17336019031618086"/>
-  <muscle name="trap_cl R" passive="false" hold_stimulus="0.010000000000425452" control_length="0.19732945529838966"/>
-  <muscle name="trap_cl L" passive="false" hold_stimulus="0.010000000000425452" control_length="0.19732923532383509"/>
+  <muscle name="Geniohyoid R" passive="false" hold_stimulus="0.010000000551841895" control_length="0.040609590997718423"/>
+  <muscle name="Geniohyoid L" passive="false" hold_stimulus="0.010000000551841895" control_length="0.040609512201786976"/>
+  <muscle name="Mylohyoid_Ant R" passive="false" hold_stimulus="0.010000000129393682" control_length="0.022132185478519813"/>
+  <muscle name="Mylohyoid_Ant L" passive="false" hold_stimulus="0.010000000129393682" control_length="0.022132871503208962"/>
+  <muscle name="Mylohyoid_Post R" passive="false" hold_stimulus="0.010000000033210004" control_length="0.041585267642280536"/>
+  <muscle name="Mylohyoid_Post L" passive="false" hold_stimulus="0.010000000033210004" control_length="0.041585808909799481"/>
+  <muscle name="Omo_hyoid R" passive="false" hold_stimulus="0.010000000113710966" control_length="0.058801584205218124"/>
+  <muscle name="Omo_hyoid L" passive="false" hold_stimulus="0.010000000113710966" control_length="0.058800531630741601"/>
+  <muscle name="SternoThyroid R" passive="false" hold_stimulus="0.010000000000729609" control_length="0.073707601474564732"/>
+  <muscle name="SternoThyroid L" passive="false" hold_stimulus="0.010000000000729609" control_length="0.073706929127778639"/>
+  <muscle name="Sterno_hyoid R" passive="false" hold_stimulus="0.010000000024520022" control_length="0.088634000820391121"/>
+  <muscle name="Sterno_hyoid L" passive="false" hold_stimulus="0.010000000024520022" control_length="0.088633556860169008"/>
+  <muscle name="Stylohyoid_Med R" passive="false" hold_stimulus="0.01" control_length="0.061717566474111217"/>
+  <muscle name="Stylohyoid_Med L" passive="false" hold_stimulus="0.01" control_length="0.061717990002445558"/>
+  <muscle name="Stylohyoid_Lat R" passive="false" hold_stimulus="0.01" control_length="0.067636810213622389"/>
+  <muscle name="Stylohyoid_Lat L" passive="false" hold_stimulus="0.01" control_length="0.067637231173257775"/>
+  <muscle name="cleid_mast R" passive="false" hold_stimulus="0.01" control_length="0.14187128966438389"/>
+  <muscle name="cleid_mast L" passive="false" hold_stimulus="0.01" control_length="0.14186771539918536"/>
+  <muscle name="cleid_occ R" passive="false" hold_stimulus="0.01" control_length="0.1685106454186493"/>
+  <muscle name="cleid_occ L" passive="false" hold_stimulus="0.01" control_length="0.16850750772380402"/>
+  <muscle name="digastric_ant R" passive="false" hold_stimulus="0.010000000016353643" control_length="0.013837214408322782"/>
+  <muscle name="digastric_ant L" passive="false" hold_stimulus="0.010000000016353643" control_length="0.013837957731999416"/>
+  <muscle name="digastric_post R" passive="false" hold_stimulus="0.010000000057401025" control_length="0.05350220301496459"/>
+  <muscle name="digastric_post L" passive="false" hold_stimulus="0.010000000057401025" control_length="0.053502444480216599"/>
+  <muscle name="iliocost_cerv_c5rib R" passive="false" hold_stimulus="0.036559567169213832" control_length="0.11033445690548216"/>
+  <muscle name="iliocost_cerv_c5rib L" passive="false" hold_stimulus="0.036555939504005618" control_length="0.1103336560874929"/>
+  <muscle name="levator_scap R" passive="false" hold_stimulus="0.053124649442875933" control_length="0.13812631954120802"/>
+  <muscle name="levator_scap L" passive="false" hold_stimulus="0.053114967795900823" control_length="0.13812387248688343"/>
+  <muscle name="long_cap_sklc4 R" passive="false" hold_stimulus="0.010000000145758987" control_length="0.075781030491222034"/>
+  <muscle name="long_cap_sklc4 L" passive="false" hold_stimulus="0.010000000145758987" control_length="0.0757799068226164"/>
+  <muscle name="long_col_c1c5 R" passive="false" hold_stimulus="0.010000000152585755" control_length="0.070306378773629899"/>
+  <muscle name="long_col_c1c5 L" passive="false" hold_stimulus="0.010000000152585755" control_length="0.0703049521194275"/>
+  <muscle name="long_col_c1thx R" passive="false" hold_stimulus="0.01" control_length="0.1689112877591403"/>
+  <muscle name="long_col_c1thx L" passive="false" hold_stimulus="0.01" control_length="0.16891089737706505"/>
+  <muscle name="long_col_c5thx R" passive="false" hold_stimulus="0.01" control_length="0.1080945860923696"/>
+  <muscle name="long_col_c5thx L" passive="false" hold_stimulus="0.01" control_length="0.10809392622124406"/>
+  <muscle name="longissi_cap_sklc6 R" passive="false" hold_stimulus="0.012541412860100463" control_length="0.098178445322574984"/>
+  <muscle name="longissi_cap_sklc6 L" passive="false" hold_stimulus="0.012531961349583887" control_length="0.09817653875470321"/>
+  <muscle name="longissi_cerv_c4thx R" passive="false" hold_stimulus="0.024721595461956188" control_length="0.17777192774002676"/>
+  <muscle name="longissi_cerv_c4thx L" passive="false" hold_stimulus="0.024718519510899088" control_length="0.17777085602201215"/>
+  <muscle name="obl_cap_inf R" passive="false" hold_stimulus="0.01" control_length="0.052677173775848726"/>
+  <muscle name="obl_cap_inf L" passive="false" hold_stimulus="0.01" control_length="0.052676626188274171"/>
+  <muscle name="obl_cap_sup R" passive="false" hold_stimulus="0.010000000039755324" control_length="0.043998384641187806"/>
+  <muscle name="obl_cap_sup L" passive="false" hold_stimulus="0.010000000039755324" control_length="0.043998610177186155"/>
+  <muscle name="rectcap_post_maj R" passive="false" hold_stimulus="0.010000003038501274" control_length="0.054681720730405413"/>
+  <muscle name="rectcap_post_maj L" passive="false" hold_stimulus="0.010000003038501624" control_length="0.054681640996924019"/>
+  <muscle name="rectcap_post_min R" passive="false" hold_stimulus="0.010000000174590457" control_length="0.03394876533581806"/>
+  <muscle name="rectcap_post_min L" passive="false" hold_stimulus="0.010000000174590457" control_length="0.033948852769962401"/>
+  <muscle name="scalenus_ant R" passive="false" hold_stimulus="0.01" control_length="0.095274123294761592"/>
+  <muscle name="scalenus_ant L" passive="false" hold_stimulus="0.01" control_length="0.095272862553223855"/>
+  <muscle name="scalenus_med R" passive="false" hold_stimulus="0.01" control_length="0.10851326129764212"/>
+  <muscle name="scalenus_med L" passive="false" hold_stimulus="0.01" control_length="0.10851146851937958"/>
+  <muscle name="scalenus_post R" passive="false" hold_stimulus="0.01" control_length="0.12968496648635275"/>
+  <muscle name="scalenus_post L" passive="false" hold_stimulus="0.01" control_length="0.12968399475753722"/>
+  <muscle name="semi_cap_sklc5 R" passive="false" hold_stimulus="0.010000001786013391" control_length="0.10619274839393258"/>
+  <muscle name="semi_cap_sklc5 L" passive="false" hold_stimulus="0.010000001786013291" control_length="0.10619219644684126"/>
+  <muscle name="semi_cap_sklthx R" passive="false" hold_stimulus="0.053543059480577575" control_length="0.14598951238993163"/>
+  <muscle name="semi_cap_sklthx L" passive="false" hold_stimulus="0.053537079497745187" control_length="0.14598787658933643"/>
+  <muscle name="semi_cerv_c3thx R" passive="false" hold_stimulus="0.067348983444773455" control_length="0.097992132932007828"/>
+  <muscle name="semi_cerv_c3thx L" passive="false" hold_stimulus="0.067346455647429415" control_length="0.097991684721318986"/>
+  <muscle name="splen_cap_sklc6 R" passive="false" hold_stimulus="0.040386809803980996" control_length="0.12104256334182779"/>
+  <muscle name="splen_cap_sklc6 L" passive="false" hold_stimulus="0.040381790381500395" control_length="0.12104138339808442"/>
+  <muscle name="splen_cap_sklthx R" passive="false" hold_stimulus="0.043381724316402394" control_length="0.18240552700536133"/>
+  <muscle name="splen_cap_sklthx L" passive="false" hold_stimulus="0.043374932951922206" control_length="0.18240315020316697"/>
+  <muscle name="splen_cerv_c3thx R" passive="false" hold_stimulus="0.018038530225207874" control_length="0.20869671709488188"/>
+  <muscle name="splen_cerv_c3thx L" passive="false" hold_stimulus="0.018036007577772208" control_length="0.20869570222547762"/>
+  <muscle name="stern_mast R" passive="false" hold_stimulus="0.01" control_length="0.16477682119777257"/>
+  <muscle name="stern_mast L" passive="false" hold_stimulus="0.01" control_length="0.1647753619290335"/>
+  <muscle name="trap_acr R" passive="false" hold_stimulus="0.01" control_length="0.1733464046939856"/>
+  <muscle name="trap_acr L" passive="false" hold_stimulus="0.01" control_length="0.17334641202131651"/>
+  <muscle name="trap_cl R" passive="false" hold_stimulus="0.010000000011590201" control_length="0.19803191215150731"/>
+  <muscle name="trap_cl L" passive="false" hold_stimulus="0.010000000011590201" control_length="0.19802844590891469"/>
 </hsm_state>

@@ -248,10 +248,10 @@ def build(lig, upper_lig, calib, slack):
             for side in (1, -1):
                 centre = add(J, mul(side * g["atlantoaxial_lateral"], y))
                 disc("disc %s %s" % (level, "R" if side > 0 else "L"), lower, upper, centre, t,
-                     g["upper_joint_gap"] / 2, c["xml"], c["source"])
+                     g["upper_joint_gap"] / 2, c["xml"], c["disc_source"])
         else:
             half = (g["upper_joint_gap"] if j == "aux1jnt" else g["disc_height"]) / 2
-            disc("disc " + level, lower, upper, J, t, half, c["xml"], c["source"])
+            disc("disc " + level, lower, upper, J, t, half, c["xml"], c["disc_source"])
 
     # Ligaments and facets, C2-C3 to C7-T1 ---------------------------------------------------------
     D, h = g["endplate_depth"], g["disc_height"]
@@ -462,6 +462,12 @@ def read_slack():
     return out
 
 
+# where a level's disc has a stiffening compression side (axial_compression, axial_compression_blend; not calibrated)
+COMPRESSION_SOURCE = ("; compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm "
+                      "(PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, "
+                      "J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression")
+
+
 def read_calibration():
     path = os.path.join(SRC, "hcsm_calibration.csv")
     out = {}
@@ -470,9 +476,15 @@ def read_calibration():
         # where the level's law is symmetric
         tension = (' axial_tension="%s" axial_blend="%s"' % (r["axial_tension"], r["axial_blend"] or "0")
                    if r.get("axial_tension") else "")
+        # axial_compression / axial_compression_blend: the stiffening compression side of an intervertebral disc
+        # (docs/models.md#disc-compression), empty where the level's compression is linear
+        if r.get("axial_compression"):
+            tension += ' axial_compression="%s" axial_compression_blend="%s"' % (
+                r["axial_compression"], r["axial_compression_blend"] or "0")
         xml = ('axial="%s"%s bending="%s %s" torsion="%s" shear="%s %s" rotation_cubic="%s %s %s" damping="0.1 0.1"' %
                (r["axial"], tension, r["kbx"], r["kby"], r["kt"], r["phix"], r["phiy"], r["k3x"], r["k3y"], r["k3z"]))
-        out[r["level"]] = dict(xml=xml, source=r["source"], facet_bulk=float(r["facet_bulk"] or 0))
+        out[r["level"]] = dict(xml=xml, source=r["source"], facet_bulk=float(r["facet_bulk"] or 0),
+                               disc_source=r["source"] + (COMPRESSION_SOURCE if r.get("axial_compression") else ""))
     return out
 
 

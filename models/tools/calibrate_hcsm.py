@@ -107,7 +107,7 @@ def write_table(path, header, fields, rows):
 
 
 class Calibration:
-    CAL_FIELDS = ["level", "axial", "axial_tension", "axial_blend", "kbx", "kby", "kt", "phix", "phiy", "k3x", "k3y", "k3z", "facet_bulk", "source"]
+    CAL_FIELDS = ["level", "axial", "axial_tension", "axial_blend", "axial_compression", "axial_compression_blend", "kbx", "kby", "kt", "phix", "phiy", "k3x", "k3y", "k3z", "facet_bulk", "source"]
     SLACK_FIELDS = ["ligament", "level", "slack_m", "source"]
 
     def __init__(self, hsm):

@@ -50,7 +50,7 @@ TEST(HcsmNbdl, RunCompletesWithTheHeadRotationDocsValidationReports)
             tPeak = rec.times()[i];
         }
     }
-    // docs/validation.md: 80.1 deg at 137.5 ms (volunteers 85.8 +- 5.8 deg at 165.4 +- 5.6 ms); the band
+    // docs/validation.md: 81.0 deg at 137.0 ms (volunteers 85.8 +- 5.8 deg at 165.4 +- 5.6 ms); the band
     // claimed for this model is 75-85 deg at 125-145 ms.
     EXPECT_GT(peak, 75.0);
     EXPECT_LT(peak, 85.0);
@@ -58,32 +58,39 @@ TEST(HcsmNbdl, RunCompletesWithTheHeadRotationDocsValidationReports)
     EXPECT_LT(tPeak, 0.145);
 }
 
-// The model's disc limits (docs/models.md#limits: axial strain -0.5, half the disc height) are all
-// crossed in this run, C7-T1 first at 0.1205 s and C2-C3 last at 0.226 s (docs/validation.md, "Disc
-// compression"), as the run's log and summary.json report them.
-TEST(HcsmNbdl, LowerDiscsPassTheirHalfHeightLimitAtTheTimesDocsValidationReports)
+// The model's disc limits (docs/models.md#limits: axial strain -0.5, half the disc height). With the
+// discs' stiffening compression side (docs/models.md#disc-compression) only C7-T1 crosses its limit in
+// this run, at 0.1625 s, and is pressed to 60 % of its height at most; the other five stay above it
+// (docs/validation.md, "Disc compression"). Before that law all six crossed, C7-T1 first at 0.1205 s,
+// and C7-T1 reached -1.12: its endplate nodes passed each other.
+TEST(HcsmNbdl, OnlyDiscC7T1PassesItsHalfHeightLimitAtTheTimeDocsValidationReports)
 {
     const hsm::Scenario sc = hsm::loadScenario(kScenario);
     ASSERT_EQ(sc.model.limits.size(), 6u);
     hsm::Simulation sim(sc);
     ASSERT_TRUE(sim.run().completed);
-    std::map<std::string, double> first;  // each limit's first row below its min, from the recorded channel
+    std::map<std::string, double> first, least;  // each limit's first row below its min; its channel's minimum
     for (const hsm::LimitSpec& l : sc.model.limits) {
         EXPECT_EQ(l.quantity, "axial_strain");
         ASSERT_TRUE(l.min.has_value());
         EXPECT_EQ(*l.min, -0.5);
         const int c = sim.recorder().indexOf(l.channel());
         ASSERT_GE(c, 0) << l.channel();
-        for (int i = 0; i < sim.recorder().numRows(); ++i)
-            if (sim.recorder().row(i)[c] < -0.5) {
-                first[l.element] = sim.recorder().times()[i];
-                break;
-            }
+        least[l.element] = 0;
+        for (int i = 0; i < sim.recorder().numRows(); ++i) {
+            const double strain = sim.recorder().row(i)[c];
+            if (strain < -0.5 && !first.count(l.element)) first[l.element] = sim.recorder().times()[i];
+            least[l.element] = std::min(least[l.element], strain);
+        }
     }
-    ASSERT_EQ(first.size(), 6u);
-    EXPECT_NEAR(first["disc C7-T1"], 0.1205, 1e-9);
-    EXPECT_NEAR(first["disc C2-C3"], 0.226, 1e-9);
-    for (const auto& [disc, t] : first) EXPECT_GE(t, first["disc C7-T1"]) << disc;  // C7-T1 is the first
+    ASSERT_EQ(first.size(), 1u);
+    EXPECT_NEAR(first["disc C7-T1"], 0.1625, 1e-9);
+    EXPECT_NEAR(least["disc C7-T1"], -0.601, 0.001);
+    EXPECT_NEAR(least["disc C6-C7"], -0.432, 0.001);
+    EXPECT_NEAR(least["disc C5-C6"], -0.426, 0.001);
+    EXPECT_NEAR(least["disc C4-C5"], -0.401, 0.001);
+    EXPECT_NEAR(least["disc C3-C4"], -0.330, 0.001);
+    EXPECT_NEAR(least["disc C2-C3"], -0.305, 0.001);
 }
 
 // The lower facets are soft when drained (the segment calibration, docs/models.md#facets) and meet the
@@ -101,7 +108,7 @@ TEST(HcsmNbdl, RelaxingFacetsSettleCreptAndMeetTheirInstantaneousModulusInTheRun
         sim.system().realize(s0, SimTK::Stage::Velocity);
         const auto st = facets.status(s0, c34);
         EXPECT_NEAR(facets.consolidation(s0, c34), 1 - st.volume / facets.params(c34).V0, 1e-9);
-        EXPECT_NEAR(facets.consolidation(s0, c34), 0.185, 0.001);  // settled at 81.5 % of V0
+        EXPECT_NEAR(facets.consolidation(s0, c34), 0.165, 0.001);  // settled at 83.5 % of V0
         EXPECT_FALSE(facets.isDrained(s0));
     }
     ASSERT_TRUE(sim.run().completed);
@@ -122,9 +129,11 @@ TEST(HcsmNbdl, RelaxingFacetsSettleCreptAndMeetTheirInstantaneousModulusInTheRun
                 worst = p.name;
             }
     }
-    EXPECT_EQ(worst, "facet C3-C4 L");
-    EXPECT_NEAR(least, 0.6907, 0.0005);  // 85 % of its settled volume
-    EXPECT_NEAR(tLeast, 0.2695, 1e-9);
+    // Which side is worst is decided by the lateral mode of the rebound (docs/validation.md), which
+    // round-off seeds: the level is asserted, not the side.
+    EXPECT_EQ(worst.rfind("facet C3-C4 ", 0), 0u) << worst;
+    EXPECT_NEAR(least, 0.6821, 0.0005);  // 82 % of its settled volume
+    EXPECT_NEAR(tLeast, 0.2545, 1e-9);
 }
 
 // The C1-C2 pair's distraction law holds C1 on C2 (docs/validation.md, "C1 on C2"): the lateral
