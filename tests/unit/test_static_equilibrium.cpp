@@ -4,6 +4,9 @@
 
 #include <hsm/elements/MuscleSet.h>
 #include <hsm/elements/CubicSpringSet.h>
+#include <hsm/elements/HydrodynamicFacetSet.h>
+#include <hsm/sweep/SweepDesign.h>
+#include <hsm/sweep/SweepReader.h>
 #include <hsm/sim/Simulation.h>
 #include <hsm/sim/StaticEquilibrium.h>
 #include <hsm/model/XmlReader.h>
@@ -500,4 +503,58 @@ TEST(StaticEquilibrium, ShippedVerificationModelsSettleToMgOverK)
         const Transform upper = sim.model().body("Upper").getBodyTransform(s);
         EXPECT_EQ(upper.p(), upper0.p()) << c.file;
     }
+}
+
+// (12) A kink at the equilibrium. In the helmet study (examples/sweeps/helmet-mass.xml) the HCSM with a
+// 2 kg helmet 4 cm forward settles with facet C5-C6 (drained modulus 4e7 Pa) touching: V0/V - 1 is
+// about 2e-5, a gap change of some 0.03 um, less than the difference step fdStep = 0.1 um. Differences
+// across the facet's contact onset mix its two pieces, and Newton's line search then finds no decrease.
+// A Jacobian from a 100 times shorter one-sided difference does. Without the retry the same solve
+// stalls in the line search (it did in the sweep on 2026-12-17).
+TEST(StaticEquilibrium, KinkWithinTheDifferenceStepIsRetriedWithAShorterStep)
+{
+    const hsm::SweepSpec study = hsm::loadSweep(std::string(HSM_SOURCE_DIR) + "/examples/sweeps/helmet-mass.xml");
+    const auto variants = hsm::sweepVariants(study);
+    ASSERT_EQ(variants.size(), 12u);
+    ASSERT_EQ(variants[7].values, (std::vector<std::string>{"2", "0.04"}));
+    hsm::ReadOptions ro;
+    ro.overrides = hsm::variantOverrides(study, variants[7]);
+    const hsm::Scenario sc = hsm::loadScenario(study.scenario, ro);
+
+    const auto solve = [&sc](double kinkRetryStepFactor, double* contactStrain) {
+        hsm::Simulation sim(sc);
+        State s = sim.state();
+        // What Simulation::settle does before it calls the solver: the model's clock stopped (the T1
+        // mount's forcing held at its start), every velocity zero, the facets drained
+        // (docs/models.md#facets). The HCSM has no reflex muscles to make passive.
+        sim.model().clock().setFrozen(s, true);
+        s.updU() = 0;
+        const hsm::HydrodynamicFacetSet& facets = sim.model().facets();
+        facets.setDrained(s, true);
+        for (int i = 0; i < sim.model().muscles().size(); ++i)
+            EXPECT_NE(sim.model().muscles().params(i).control, hsm::MuscleControl::Reflex);
+        hsm::StaticEquilibriumOptions o;  // as Simulation::settle sets them for <settle method="static">
+        o.fallbackTimeLimit = sc.simulation.settle.max_time;
+        o.fallbackAccuracy = sc.simulation.accuracy;
+        o.kinkRetryStepFactor = kinkRetryStepFactor;
+        const auto r = hsm::solveStaticEquilibrium(sim.system(), s, o);
+        if (contactStrain) {
+            const int f = facets.indexOf("facet C5-C6 R");
+            const double V = facets.status(s, f).volume;
+            *contactStrain = facets.params(f).V0 / V - 1;
+        }
+        return r;
+    };
+    double strain = 0;
+    const auto r = solve(1e-2, &strain);
+    report("helmeted HCSM, kink retry", r);
+    ASSERT_TRUE(r.converged) << r.message;
+    EXPECT_LE(r.residualNorm, 1e-8);
+    EXPECT_GT(strain, 0);     // in contact ...
+    EXPECT_LT(strain, 1e-4);  // ... within 0.15 um of its onset (V0 / V - 1 times the 1.5 mm gap)
+
+    const auto r0 = solve(0, nullptr);
+    report("helmeted HCSM, no kink retry", r0);
+    EXPECT_FALSE(r0.converged);
+    EXPECT_NE(r0.message.find("Newton: line search failed"), std::string::npos) << r0.message;
 }

@@ -209,17 +209,20 @@ public:
     }
 
     /// Forward-difference Jacobian of the scaled residual in x at s (r = residual there).
-    bool jacobian(const State& s, const MatrixXd& B, const VectorXd& r, State& work, MatrixXd& J) const
+    /// One-sided differences of step fdStep * stepFactor, forward first (firstSign
+    /// +1) or backward first (-1); the other direction if the first point fails.
+    bool jacobian(const State& s, const MatrixXd& B, const VectorXd& r, State& work, MatrixXd& J,
+                  double stepFactor = 1, double firstSign = 1) const
     {
         const int nB = static_cast<int>(B.cols());
         const int n = nB + nz_;
         J.resize(nResidual(), n);
         VectorXd x = VectorXd::Zero(n), rj;
         for (int j = 0; j < n; ++j) {
-            double h = opt_.fdStep;
+            double h = opt_.fdStep * stepFactor;
             if (j >= nB) h *= std::max(1.0, std::abs(s.getZ()[j - nB]));
             bool ok = false;
-            for (double sign : {1.0, -1.0}) {  // backward if the forward point fails
+            for (double sign : {firstSign, -firstSign}) {
                 x[j] = sign * h;
                 if (displaced(s, B, x, work) && residual(work, rj)) {
                     J.col(j) = (rj - r) / (sign * h);
@@ -343,22 +346,33 @@ NewtonEnd newtonPhase(const Problem& P, State& s, const StaticEquilibriumOptions
             appendMessage(res, "Newton: no unknowns (every mobility is prescribed or locked and there are no z's)");
             return NewtonEnd::Stalled;
         }
-        Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod;
-        cod.setThreshold(opt.rankThreshold);
-        cod.compute(lin.J);
-        const VectorXd dx = cod.solve(-r);
-        if (!dx.allFinite()) {
-            appendMessage(res, "Newton: the step is not finite");
-            return NewtonEnd::Failed;
-        }
+        // The first try uses the Jacobian above; the retries (opt.kinkRetryStepFactor) a shorter
+        // one-sided difference, forward then backward, in case a kink lies within fdStep.
+        const int tries = opt.kinkRetryStepFactor > 0 ? 3 : 1;
         double alpha = 1;
         bool accepted = false;
-        for (int k = 0; k <= opt.maxBacktracks; ++k, alpha *= 0.5) {
-            if (P.displaced(s, lin.B, alpha * dx, trial) && P.residual(trial, rt) &&
-                rt.norm() <= (1 - 1e-4 * alpha) * norm) {
-                accepted = true;
-                break;
+        for (int attempt = 0; attempt < tries && !accepted; ++attempt) {
+            if (attempt > 0) {
+                if (!P.jacobian(s, lin.B, r, work, lin.J, opt.kinkRetryStepFactor, attempt == 1 ? 1.0 : -1.0)) break;
+                ++res.iterations;
             }
+            Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod;
+            cod.setThreshold(opt.rankThreshold);
+            cod.compute(lin.J);
+            const VectorXd dx = cod.solve(-r);
+            if (!dx.allFinite()) {
+                appendMessage(res, "Newton: the step is not finite");
+                return NewtonEnd::Failed;
+            }
+            alpha = 1;
+            for (int k = 0; k <= opt.maxBacktracks; ++k, alpha *= 0.5) {
+                if (P.displaced(s, lin.B, alpha * dx, trial) && P.residual(trial, rt) &&
+                    rt.norm() <= (1 - 1e-4 * alpha) * norm) {
+                    accepted = true;
+                    break;
+                }
+            }
+            if (accepted) res.lastStepNorm = alpha * dx.norm();
         }
         if (!accepted) {
             appendMessage(res, fmt("Newton: line search failed at iteration %.0f (scaled residual %.3g)",
@@ -370,7 +384,6 @@ NewtonEnd newtonPhase(const Problem& P, State& s, const StaticEquilibriumOptions
         norm = rt.norm();
         res.residualNorm = norm;
         res.residualHistory.push_back(norm);
-        res.lastStepNorm = alpha * dx.norm();
     }
     if (norm <= opt.tolerance) return NewtonEnd::Converged;
     appendMessage(res, fmt("Newton: %.0f iterations without reaching the tolerance (scaled residual %.3g)",

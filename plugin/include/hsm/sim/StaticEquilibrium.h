@@ -34,6 +34,14 @@ struct StaticEquilibriumOptions {
     double rankThreshold = 1e-10;
     /// Backtracking halvings of the Newton step before the phase is declared stalled.
     int maxBacktracks = 12;
+    /// When the line search fails, the Jacobian is taken again with the step
+    /// fdStep * kinkRetryStepFactor, forward and then backward, before the phase is
+    /// declared stalled. An element law with a kink (a facet's contact onset, a
+    /// one-sided spring's slack point) that lies within fdStep of the point makes
+    /// a difference straddle both of its pieces, and that Jacobian gives no
+    /// descent direction; a much shorter one-sided difference stays on one piece.
+    /// 0 disables the retry.
+    double kinkRetryStepFactor = 1e-2;
 
     /// At convergence, classify the equilibrium from the last Jacobian (one
     /// more Jacobian if the start already satisfied the tolerance).
