@@ -4,15 +4,13 @@
 
 #include <hsm/elements/MuscleSet.h>
 #include <hsm/elements/CubicSpringSet.h>
-#include <hsm/elements/HydrodynamicFacetSet.h>
-#include <hsm/sweep/SweepDesign.h>
-#include <hsm/sweep/SweepReader.h>
 #include <hsm/sim/Simulation.h>
 #include <hsm/sim/StaticEquilibrium.h>
 #include <hsm/model/XmlReader.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -505,56 +503,73 @@ TEST(StaticEquilibrium, ShippedVerificationModelsSettleToMgOverK)
     }
 }
 
-// (12) A kink at the equilibrium. In the helmet study (examples/sweeps/helmet-mass.xml) the HCSM with a
-// 2 kg helmet 4 cm forward settles with facet C5-C6 (drained modulus 4e7 Pa) touching: V0/V - 1 is
-// about 2e-5, a gap change of some 0.03 um, less than the difference step fdStep = 0.1 um. Differences
-// across the facet's contact onset mix its two pieces, and Newton's line search then finds no decrease.
-// A Jacobian from a 100 times shorter one-sided difference does. Without the retry the same solve
-// stalls in the line search (it did in the sweep on 2026-12-17).
+// (12) A kink within the difference step. A bar (1 kg, half-length L = 0.1 m) on a Planar mobilizer
+// rests on two stiff one-sided supports at its ends, written as mobility forces on (theta, y): support i
+// pushes with k_i max(0, -(y +- L theta)). Soft springs on y and theta, a torque and gravity complete
+// it. At the equilibrium only support 1 touches, pressed by 16 nm, less than the difference step fdStep
+// = 0.1 um, and from this start Newton's iterates pass as close to the supports' kinks: a forward
+// difference that straddles a kink mixes its two pieces, and on the second iteration no backtracked
+// step decreases the residual. A Jacobian from a 100 times shorter one-sided difference does
+// (StaticEquilibriumOptions::kinkRetryStepFactor). The same failure kept the HCSM with a 2 kg helmet
+// 4 cm forward from settling (docs/static-equilibrium.md section 5). The equilibrium is the solution of
+// the 2 x 2 linear system with support 1 active, by Cramer's rule.
+namespace {
+struct TwoSupports : Force::Custom::Implementation {
+    static constexpr double k1 = 6e8, k2 = 1.8e6, ky = 2.7, kt = 3.2, torque = -1.56, L = 0.1, m = 1;
+    const MobilizedBody& bar;  // Planar: q = (theta, x, y)
+    explicit TwoSupports(const MobilizedBody& b) : bar(b) {}
+    void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobility) const override
+    {
+        const double th = bar.getOneQ(s, 0), x = bar.getOneQ(s, 1), y = bar.getOneQ(s, 2);
+        const double f1 = k1 * std::max(0.0, -(y + L * th)), f2 = k2 * std::max(0.0, -(y - L * th));
+        bar.applyOneMobilityForce(s, 0, L * (f1 - f2) - kt * th + torque, mobility);
+        bar.applyOneMobilityForce(s, 1, -1000 * x, mobility);
+        bar.applyOneMobilityForce(s, 2, f1 + f2 - ky * y - m * g, mobility);
+    }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+};
+}  // namespace
+
 TEST(StaticEquilibrium, KinkWithinTheDifferenceStepIsRetriedWithAShorterStep)
 {
-    const hsm::SweepSpec study = hsm::loadSweep(std::string(HSM_SOURCE_DIR) + "/examples/sweeps/helmet-mass.xml");
-    const auto variants = hsm::sweepVariants(study);
-    ASSERT_EQ(variants.size(), 12u);
-    ASSERT_EQ(variants[7].values, (std::vector<std::string>{"2", "0.04"}));
-    hsm::ReadOptions ro;
-    ro.overrides = hsm::variantOverrides(study, variants[7]);
-    const hsm::Scenario sc = hsm::loadScenario(study.scenario, ro);
-
-    const auto solve = [&sc](double kinkRetryStepFactor, double* contactStrain) {
-        hsm::Simulation sim(sc);
-        State s = sim.state();
-        // What Simulation::settle does before it calls the solver: the model's clock stopped (the T1
-        // mount's forcing held at its start), every velocity zero, the facets drained
-        // (docs/models.md#facets). The HCSM has no reflex muscles to make passive.
-        sim.model().clock().setFrozen(s, true);
-        s.updU() = 0;
-        const hsm::HydrodynamicFacetSet& facets = sim.model().facets();
-        facets.setDrained(s, true);
-        for (int i = 0; i < sim.model().muscles().size(); ++i)
-            EXPECT_NE(sim.model().muscles().params(i).control, hsm::MuscleControl::Reflex);
-        hsm::StaticEquilibriumOptions o;  // as Simulation::settle sets them for <settle method="static">
-        o.fallbackTimeLimit = sc.simulation.settle.max_time;
-        o.fallbackAccuracy = sc.simulation.accuracy;
+    using K = TwoSupports;
+    const auto solve = [](double kinkRetryStepFactor, double& y, double& th) {
+        MultibodySystem sys;
+        SimbodyMatterSubsystem matter(sys);
+        GeneralForceSubsystem forces(sys);
+        const double I = K::m * K::L * K::L / 3;
+        MobilizedBody::Planar bar(matter.Ground(), Transform(), Body::Rigid(MassProperties(K::m, Vec3(0), Inertia(I))),
+                                  Transform());
+        Force::Custom supports(forces, new TwoSupports(bar));
+        State s = sys.realizeTopology();
+        sys.realizeModel(s);
+        bar.setOneQ(s, 0, -6.8e-5);
+        bar.setOneQ(s, 2, -8.6e-6);
+        hsm::StaticEquilibriumOptions o;
+        o.allowDynamicFallback = false;  // Newton alone
         o.kinkRetryStepFactor = kinkRetryStepFactor;
-        const auto r = hsm::solveStaticEquilibrium(sim.system(), s, o);
-        if (contactStrain) {
-            const int f = facets.indexOf("facet C5-C6 R");
-            const double V = facets.status(s, f).volume;
-            *contactStrain = facets.params(f).V0 / V - 1;
-        }
+        const auto r = hsm::solveStaticEquilibrium(sys, s, o);
+        th = bar.getOneQ(s, 0);
+        y = bar.getOneQ(s, 2);
         return r;
     };
-    double strain = 0;
-    const auto r = solve(1e-2, &strain);
-    report("helmeted HCSM, kink retry", r);
-    ASSERT_TRUE(r.converged) << r.message;
-    EXPECT_LE(r.residualNorm, 1e-8);
-    EXPECT_GT(strain, 0);     // in contact ...
-    EXPECT_LT(strain, 1e-4);  // ... within 0.15 um of its onset (V0 / V - 1 times the 1.5 mm gap)
+    // Support 1 active: -(k1 + ky) y - k1 L th = m g and -k1 L y - (k1 L^2 + kt) th = -torque.
+    const double a11 = -(K::k1 + K::ky), a12 = -K::k1 * K::L, a21 = a12, a22 = -(K::k1 * K::L * K::L + K::kt);
+    const double b1 = K::m * g, b2 = -K::torque, det = a11 * a22 - a12 * a21;
+    const double yEq = (b1 * a22 - a12 * b2) / det, thEq = (a11 * b2 - a21 * b1) / det;
+    ASSERT_LT(yEq + K::L * thEq, 0);      // support 1 pressed ...
+    ASSERT_GT(yEq + K::L * thEq, -2e-8);  // ... by less than 20 nm (16.4 nm)
+    ASSERT_GT(yEq - K::L * thEq, 0);      // support 2 open
 
-    const auto r0 = solve(0, nullptr);
-    report("helmeted HCSM, no kink retry", r0);
+    double y = 0, th = 0;
+    const auto r = solve(1e-2, y, th);
+    report("bar on two supports, kink retry", r);
+    ASSERT_TRUE(r.converged) << r.message;
+    EXPECT_NEAR(y, yEq, 1e-10);
+    EXPECT_NEAR(th, thEq, 1e-9);
+
+    const auto r0 = solve(0, y, th);
+    report("bar on two supports, no kink retry", r0);
     EXPECT_FALSE(r0.converged);
-    EXPECT_NE(r0.message.find("Newton: line search failed"), std::string::npos) << r0.message;
+    EXPECT_NE(r0.message.find("Newton: line search failed at iteration 2"), std::string::npos) << r0.message;
 }
