@@ -113,14 +113,14 @@
       <node name="pll_c3" position="-0.00138036 0 0.0125408"/>
       <node name="lf_c3" position="-0.0153353 0 0.0111911"/>
       <node name="isl_c3" position="-0.0252832 0 0.0097631"/>
-      <node name="facet_c3_r1" position="-0.00957039 0.0275 0.0153815"/>
-      <node name="facet_c3_r2" position="-0.0137179 0.01775 0.0191875"/>
-      <node name="facet_c3_r3" position="-0.00542292 0.01775 0.0115755"/>
-      <node name="cl_c3_r" position="-0.00662326 0.024 0.012677"/>
-      <node name="facet_c3_l1" position="-0.00957039 -0.0275 0.0153815"/>
-      <node name="facet_c3_l2" position="-0.0137179 -0.01775 0.0191875"/>
-      <node name="facet_c3_l3" position="-0.00542292 -0.01775 0.0115755"/>
-      <node name="cl_c3_l" position="-0.00662326 -0.024 0.012677"/>
+      <node name="facet_c3_r1" position="-0.0117897 0.0267317 0.0153949"/>
+      <node name="facet_c3_r2" position="-0.0120625 0.016348 0.019737"/>
+      <node name="facet_c3_r3" position="-0.00496569 0.018751 0.011334"/>
+      <node name="cl_c3_r" position="-0.00708453 0.024464 0.0125031"/>
+      <node name="facet_c3_l1" position="-0.0117897 -0.0267317 0.0153949"/>
+      <node name="facet_c3_l2" position="-0.0120625 -0.016348 0.019737"/>
+      <node name="facet_c3_l3" position="-0.00496569 -0.018751 0.011334"/>
+      <node name="cl_c3_l" position="-0.00708453 -0.024464 0.0125031"/>
       <node name="dens_tip" position="0.00853403 0 -0.0273627"/>
       <node name="tectorial" position="-0.00104798 0 0.00479794"/>
       <node name="body_ant" position="0.0153418 0 -0.00496506"/>
@@ -154,26 +154,26 @@
       <node name="pll_c4" position="-0.0020854 0 0.0111832"/>
       <node name="lf_c4" position="-0.0159653 0 0.0092053"/>
       <node name="isl_c4" position="-0.0258386 0 0.00733005"/>
-      <node name="facet_c4_r1" position="-0.0103952 0.0275 0.0136515"/>
-      <node name="facet_c4_r2" position="-0.0147102 0.01775 0.0172666"/>
-      <node name="facet_c4_r3" position="-0.0060803 0.01775 0.0100364"/>
-      <node name="cl_c4_r" position="-0.0073291 0.024 0.0110827"/>
-      <node name="facet_c4_l1" position="-0.0103952 -0.0275 0.0136515"/>
-      <node name="facet_c4_l2" position="-0.0147102 -0.01775 0.0172666"/>
-      <node name="facet_c4_l3" position="-0.0060803 -0.01775 0.0100364"/>
-      <node name="cl_c4_l" position="-0.0073291 -0.024 0.0110827"/>
+      <node name="facet_c4_r1" position="-0.0116629 0.0271584 0.0135378"/>
+      <node name="facet_c4_r2" position="-0.0139681 0.0168092 0.0173233"/>
+      <node name="facet_c4_r3" position="-0.00548511 0.0183991 0.0100941"/>
+      <node name="cl_c4_r" position="-0.0073581 0.0243538 0.0110832"/>
+      <node name="facet_c4_l1" position="-0.0116629 -0.0271584 0.0135378"/>
+      <node name="facet_c4_l2" position="-0.0139681 -0.0168092 0.0173233"/>
+      <node name="facet_c4_l3" position="-0.00548511 -0.0183991 0.0100941"/>
+      <node name="cl_c4_l" position="-0.0073581 -0.0243538 0.0110832"/>
       <node name="all_c2" position="0.0138604 0 0.00662919"/>
       <node name="pll_c2" position="-0.00212491 0 0.00594298"/>
       <node name="lf_c2" position="-0.0161442 0 0.00609186"/>
       <node name="isl_c2" position="-0.0261779 0 0.00666206"/>
-      <node name="facet_c2_r1" position="-0.0089362 0.0275 0.00139668"/>
-      <node name="facet_c2_r2" position="-0.0130837 0.01775 0.00520272"/>
-      <node name="facet_c2_r3" position="-0.00478873 0.01775 -0.00240937"/>
-      <node name="cl_c2_r" position="-0.0118833 0.024 0.0041012"/>
-      <node name="facet_c2_l1" position="-0.0089362 -0.0275 0.00139668"/>
-      <node name="facet_c2_l2" position="-0.0130837 -0.01775 0.00520272"/>
-      <node name="facet_c2_l3" position="-0.00478873 -0.01775 -0.00240937"/>
-      <node name="cl_c2_l" position="-0.0118833 -0.024 0.0041012"/>
+      <node name="facet_c2_r1" position="-0.01112 0.0271215 0.00130293"/>
+      <node name="facet_c2_r2" position="-0.0113927 0.0167378 0.00564508"/>
+      <node name="facet_c2_r3" position="-0.00429593 0.0191408 -0.00275798"/>
+      <node name="cl_c2_r" position="-0.0114576 0.0231462 0.00438222"/>
+      <node name="facet_c2_l1" position="-0.01112 -0.0271215 0.00130293"/>
+      <node name="facet_c2_l2" position="-0.0113927 -0.0167378 0.00564508"/>
+      <node name="facet_c2_l3" position="-0.00429593 -0.0191408 -0.00275798"/>
+      <node name="cl_c2_l" position="-0.0114576 -0.0231462 0.00438222"/>
       <node name="omo_hyoid_r1" position="0.05292 0.0132 0.021"/>
       <node name="omo_hyoid_l1" position="0.05292 -0.0132 0.021"/>
       <node name="sternothyroid_r1" position="0.0412201 0.0133 0.05026"/>
@@ -200,26 +200,26 @@
       <node name="pll_c5" position="-0.00196026 0 0.0130292"/>
       <node name="lf_c5" position="-0.0156937 0 0.0102088"/>
       <node name="isl_c5" position="-0.0254344 0 0.00773502"/>
-      <node name="facet_c5_r1" position="-0.0104051 0.0275 0.0149863"/>
-      <node name="facet_c5_r2" position="-0.0149325 0.01775 0.0183316"/>
-      <node name="facet_c5_r3" position="-0.00587781 0.01775 0.0116411"/>
-      <node name="cl_c5_r" position="-0.00718808 0.024 0.0126092"/>
-      <node name="facet_c5_l1" position="-0.0104051 -0.0275 0.0149863"/>
-      <node name="facet_c5_l2" position="-0.0149325 -0.01775 0.0183316"/>
-      <node name="facet_c5_l3" position="-0.00587781 -0.01775 0.0116411"/>
-      <node name="cl_c5_l" position="-0.00718808 -0.024 0.0126092"/>
+      <node name="facet_c5_r1" position="-0.0101595 0.0275196 0.0149364"/>
+      <node name="facet_c5_r2" position="-0.0151628 0.0178657 0.0178555"/>
+      <node name="facet_c5_r3" position="-0.00557689 0.017678 0.0119541"/>
+      <node name="cl_c5_r" position="-0.00689393 0.0239544 0.0128186"/>
+      <node name="facet_c5_l1" position="-0.0101595 -0.0275196 0.0149364"/>
+      <node name="facet_c5_l2" position="-0.0151628 -0.0178657 0.0178555"/>
+      <node name="facet_c5_l3" position="-0.00557689 -0.017678 0.0119541"/>
+      <node name="cl_c5_l" position="-0.00689393 -0.0239544 0.0128186"/>
       <node name="all_c3" position="0.0152154 0 0.00525684"/>
       <node name="pll_c3" position="-0.000722652 0 0.00385025"/>
       <node name="lf_c3" position="-0.0147344 0 0.00336658"/>
       <node name="isl_c3" position="-0.0247836 0 0.00348359"/>
-      <node name="facet_c3_r1" position="-0.00732192 0.0275 -0.000998678"/>
-      <node name="facet_c3_r2" position="-0.0116369 0.01775 0.00261641"/>
-      <node name="facet_c3_r3" position="-0.00300699 0.01775 -0.00461376"/>
-      <node name="cl_c3_r" position="-0.0103881 0.024 0.00157015"/>
-      <node name="facet_c3_l1" position="-0.00732192 -0.0275 -0.000998678"/>
-      <node name="facet_c3_l2" position="-0.0116369 -0.01775 0.00261641"/>
-      <node name="facet_c3_l3" position="-0.00300699 -0.01775 -0.00461376"/>
-      <node name="cl_c3_l" position="-0.0103881 -0.024 0.00157015"/>
+      <node name="facet_c3_r1" position="-0.0086128 0.0273695 -0.0011126"/>
+      <node name="facet_c3_r2" position="-0.010918 0.0170203 0.00267287"/>
+      <node name="facet_c3_r3" position="-0.00243499 0.0186102 -0.0045563"/>
+      <node name="cl_c3_r" position="-0.0103359 0.0234351 0.00156979"/>
+      <node name="facet_c3_l1" position="-0.0086128 -0.0273695 -0.0011126"/>
+      <node name="facet_c3_l2" position="-0.010918 -0.0170203 0.00267287"/>
+      <node name="facet_c3_l3" position="-0.00243499 -0.0186102 -0.0045563"/>
+      <node name="cl_c3_l" position="-0.0103359 -0.0234351 0.00156979"/>
       <node name="long_cap_sklc4_r1" position="0.00682 0.0242 -0.00494"/>
       <node name="long_cap_sklc4_l1" position="0.00682 -0.0242 -0.00494"/>
       <node name="long_col_c1c5_r2" position="0.01151 0.0207 -0.00079"/>
@@ -238,26 +238,26 @@
       <node name="pll_c6" position="-0.00192498 0 0.00936199"/>
       <node name="lf_c6" position="-0.0157624 0 0.00710648"/>
       <node name="isl_c6" position="-0.0255963 0 0.00503382"/>
-      <node name="facet_c6_r1" position="-0.0102826 0.0275 0.0116634"/>
-      <node name="facet_c6_r2" position="-0.0146691 0.01775 0.0151913"/>
-      <node name="facet_c6_r3" position="-0.0058961 0.01775 0.00813548"/>
-      <node name="cl_c6_r" position="-0.00716562 0.024 0.00915651"/>
-      <node name="facet_c6_l1" position="-0.0102826 -0.0275 0.0116634"/>
-      <node name="facet_c6_l2" position="-0.0146691 -0.01775 0.0151913"/>
-      <node name="facet_c6_l3" position="-0.0058961 -0.01775 0.00813548"/>
-      <node name="cl_c6_l" position="-0.00716562 -0.024 0.00915651"/>
+      <node name="facet_c6_r1" position="-0.00990774 0.0275432 0.011663"/>
+      <node name="facet_c6_r2" position="-0.0149145 0.0180148 0.0149634"/>
+      <node name="facet_c6_r3" position="-0.0058818 0.0175965 0.00825624"/>
+      <node name="cl_c6_r" position="-0.00702543 0.0239029 0.00924454"/>
+      <node name="facet_c6_l1" position="-0.00990774 -0.0275432 0.011663"/>
+      <node name="facet_c6_l2" position="-0.0149145 -0.0180148 0.0149634"/>
+      <node name="facet_c6_l3" position="-0.0058818 -0.0175965 0.00825624"/>
+      <node name="cl_c6_l" position="-0.00702543 -0.0239029 0.00924454"/>
       <node name="all_c4" position="0.0156103 0 0.00424076"/>
       <node name="pll_c4" position="-0.000212375 0 0.00186502"/>
       <node name="lf_c4" position="-0.0141685 0 0.000527927"/>
       <node name="isl_c4" position="-0.0242062 0 3.20026e-05"/>
-      <node name="facet_c4_r1" position="-0.00650372 0.0275 -0.00337726"/>
-      <node name="facet_c4_r2" position="-0.011031 0.01775 -3.19906e-05"/>
-      <node name="facet_c4_r3" position="-0.0019764 0.01775 -0.00672253"/>
-      <node name="cl_c4_r" position="-0.00972077 0.024 -0.00100016"/>
-      <node name="facet_c4_l1" position="-0.00650372 -0.0275 -0.00337726"/>
-      <node name="facet_c4_l2" position="-0.011031 -0.01775 -3.19906e-05"/>
-      <node name="facet_c4_l3" position="-0.0019764 -0.01775 -0.00672253"/>
-      <node name="cl_c4_l" position="-0.00972077 -0.024 -0.00100016"/>
+      <node name="facet_c4_r1" position="-0.0063635 0.0274985 -0.0033562"/>
+      <node name="facet_c4_r2" position="-0.0113668 0.0178446 -0.000437117"/>
+      <node name="facet_c4_r3" position="-0.0017809 0.0176569 -0.00633846"/>
+      <node name="cl_c4_r" position="-0.00990951 0.0240667 -0.00128056"/>
+      <node name="facet_c4_l1" position="-0.0063635 -0.0274985 -0.0033562"/>
+      <node name="facet_c4_l2" position="-0.0113668 -0.0178446 -0.000437117"/>
+      <node name="facet_c4_l3" position="-0.0017809 -0.0176569 -0.00633846"/>
+      <node name="cl_c4_l" position="-0.00990951 -0.0240667 -0.00128056"/>
       <node name="iliocost_cerv_c5rib_r3" position="-0.0095 0.026 -0.00628"/>
       <node name="iliocost_cerv_c5rib_l3" position="-0.0095 -0.026 -0.00628"/>
       <node name="long_col_c1c5_r1" position="0.00659 0.0238 -0.00259"/>
@@ -278,26 +278,26 @@
       <node name="pll_c7" position="0.00229093 0 0.00462853"/>
       <node name="lf_c7" position="-0.0112387 0 0.000952837"/>
       <node name="isl_c7" position="-0.0208052 0 -0.00212657"/>
-      <node name="facet_c7_r1" position="-0.00626 0.0275 0.00605249"/>
-      <node name="facet_c7_r2" position="-0.0109881 0.01775 0.00910742"/>
-      <node name="facet_c7_r3" position="-0.00153191 0.01775 0.00299756"/>
-      <node name="cl_c7_r" position="-0.00290029 0.024 0.0038817"/>
-      <node name="facet_c7_l1" position="-0.00626 -0.0275 0.00605249"/>
-      <node name="facet_c7_l2" position="-0.0109881 -0.01775 0.00910742"/>
-      <node name="facet_c7_l3" position="-0.00153191 -0.01775 0.00299756"/>
-      <node name="cl_c7_l" position="-0.00290029 -0.024 0.0038817"/>
+      <node name="facet_c7_r1" position="-0.00576941 0.0275622 0.00615795"/>
+      <node name="facet_c7_r2" position="-0.0112173 0.0181463 0.00905813"/>
+      <node name="facet_c7_r3" position="-0.00178409 0.0175356 0.00294334"/>
+      <node name="cl_c7_r" position="-0.00290538 0.0238644 0.0038806"/>
+      <node name="facet_c7_l1" position="-0.00576941 -0.0275622 0.00615795"/>
+      <node name="facet_c7_l2" position="-0.0112173 -0.0181463 0.00905813"/>
+      <node name="facet_c7_l3" position="-0.00178409 -0.0175356 0.00294334"/>
+      <node name="cl_c7_l" position="-0.00290538 -0.0238644 0.0038806"/>
       <node name="all_c5" position="0.017145 0 0.00173801"/>
       <node name="pll_c5" position="0.0012383 0 1.24163e-05"/>
       <node name="lf_c5" position="-0.0127609 0 -0.000751849"/>
       <node name="isl_c5" position="-0.0228104 0 -0.000836175"/>
-      <node name="facet_c5_r1" position="-0.00526251 0.0275 -0.00496774"/>
-      <node name="facet_c5_r2" position="-0.009649 0.01775 -0.00143982"/>
-      <node name="facet_c5_r3" position="-0.000876019 0.01775 -0.00849566"/>
-      <node name="cl_c5_r" position="-0.00837948 0.024 -0.00246085"/>
-      <node name="facet_c5_l1" position="-0.00526251 -0.0275 -0.00496774"/>
-      <node name="facet_c5_l2" position="-0.009649 -0.01775 -0.00143982"/>
-      <node name="facet_c5_l3" position="-0.000876019 -0.01775 -0.00849566"/>
-      <node name="cl_c5_l" position="-0.00837948 -0.024 -0.00246085"/>
+      <node name="facet_c5_r1" position="-0.00493557 0.0274917 -0.00493227"/>
+      <node name="facet_c5_r2" position="-0.00994233 0.0179633 -0.00163192"/>
+      <node name="facet_c5_r3" position="-0.000909626 0.017545 -0.00833903"/>
+      <node name="cl_c5_r" position="-0.00847176 0.0241486 -0.00258475"/>
+      <node name="facet_c5_l1" position="-0.00493557 -0.0274917 -0.00493227"/>
+      <node name="facet_c5_l2" position="-0.00994233 -0.0179633 -0.00163192"/>
+      <node name="facet_c5_l3" position="-0.000909626 -0.017545 -0.00833903"/>
+      <node name="cl_c5_l" position="-0.00847176 -0.0241486 -0.00258475"/>
       <node name="long_col_c1thx_r3" position="0.02294 0.00402 0.00409"/>
       <node name="long_col_c1thx_l3" position="0.02294 -0.00402 0.00409"/>
       <node name="long_col_c5thx_r7" position="0.00941 0.02216 -0.00073"/>
@@ -314,26 +314,26 @@
       <node name="pll_t1" position="0.000927244 0 0.00606944"/>
       <node name="lf_t1" position="-0.0120116 0 0.000670379"/>
       <node name="isl_t1" position="-0.0210979 0 -0.00362352"/>
-      <node name="facet_t1_r1" position="-0.00773614 0.0275 0.00637257"/>
-      <node name="facet_t1_r2" position="-0.0128205 0.01775 0.00878861"/>
-      <node name="facet_t1_r3" position="-0.00265183 0.01775 0.00395653"/>
-      <node name="cl_t1_r" position="-0.00412331 0.024 0.00465577"/>
-      <node name="facet_t1_l1" position="-0.00773614 -0.0275 0.00637257"/>
-      <node name="facet_t1_l2" position="-0.0128205 -0.01775 0.00878861"/>
-      <node name="facet_t1_l3" position="-0.00265183 -0.01775 0.00395653"/>
-      <node name="cl_t1_l" position="-0.00412331 -0.024 0.00465577"/>
+      <node name="facet_t1_r1" position="-0.00726337 0.0275622 0.00654076"/>
+      <node name="facet_t1_r2" position="-0.0130414 0.0181463 0.00871002"/>
+      <node name="facet_t1_r3" position="-0.00289485 0.0175356 0.00387007"/>
+      <node name="cl_t1_r" position="-0.00412821 0.0238644 0.00465402"/>
+      <node name="facet_t1_l1" position="-0.00726337 -0.0275622 0.00654076"/>
+      <node name="facet_t1_l2" position="-0.0130414 -0.0181463 0.00871002"/>
+      <node name="facet_t1_l3" position="-0.00289485 -0.0175356 0.00387007"/>
+      <node name="cl_t1_l" position="-0.00412821 -0.0238644 0.00465402"/>
       <node name="all_c6" position="0.0203841 0 0.000556469"/>
       <node name="pll_c6" position="0.00474145 0 -0.00280633"/>
       <node name="lf_c6" position="-0.00910348 0 -0.00501552"/>
       <node name="isl_c6" position="-0.0190903 0 -0.00613961"/>
-      <node name="facet_c6_r1" position="-0.00120896 0.0275 -0.00843262"/>
-      <node name="facet_c6_r2" position="-0.00593705 0.01775 -0.00537769"/>
-      <node name="facet_c6_r3" position="0.00351914 0.01775 -0.0114876"/>
-      <node name="cl_c6_r" position="-0.00456867 0.024 -0.00626183"/>
-      <node name="facet_c6_l1" position="-0.00120896 -0.0275 -0.00843262"/>
-      <node name="facet_c6_l2" position="-0.00593705 -0.01775 -0.00537769"/>
-      <node name="facet_c6_l3" position="0.00351914 -0.01775 -0.0114876"/>
-      <node name="cl_c6_l" position="-0.00456867 -0.024 -0.00626183"/>
+      <node name="facet_c6_r1" position="-0.000721422 0.0274808 -0.00832781"/>
+      <node name="facet_c6_r2" position="-0.00616935 0.018065 -0.00542763"/>
+      <node name="facet_c6_r3" position="0.0032639 0.0174542 -0.0115424"/>
+      <node name="cl_c6_r" position="-0.00456052 0.024217 -0.00626008"/>
+      <node name="facet_c6_l1" position="-0.000721422 -0.0274808 -0.00832781"/>
+      <node name="facet_c6_l2" position="-0.00616935 -0.018065 -0.00542763"/>
+      <node name="facet_c6_l3" position="0.0032639 -0.0174542 -0.0115424"/>
+      <node name="cl_c6_l" position="-0.00456052 -0.024217 -0.00626008"/>
       <node name="long_col_c1thx_r2" position="0.0234 0.004 0.006"/>
       <node name="long_col_c1thx_l2" position="0.0234 -0.004 0.006"/>
       <node name="long_col_c5thx_r6" position="0.01131 0.01979 -0.00021"/>
@@ -347,14 +347,14 @@
       <node name="pll_c7" position="0.00449426 0 -0.00395723"/>
       <node name="lf_c7" position="-0.00894731 0 -0.00794306"/>
       <node name="isl_c7" position="-0.018704 0 -0.0103526"/>
-      <node name="facet_c7_r1" position="-0.000676341 0.0275 -0.0103076"/>
-      <node name="facet_c7_r2" position="-0.00576065 0.01775 -0.00789158"/>
-      <node name="facet_c7_r3" position="0.00440797 0.01775 -0.0127237"/>
-      <node name="cl_c7_r" position="-0.00428918 0.024 -0.00859082"/>
-      <node name="facet_c7_l1" position="-0.000676341 -0.0275 -0.0103076"/>
-      <node name="facet_c7_l2" position="-0.00576065 -0.01775 -0.00789158"/>
-      <node name="facet_c7_l3" position="0.00440797 -0.01775 -0.0127237"/>
-      <node name="cl_c7_l" position="-0.00428918 -0.024 -0.00859082"/>
+      <node name="facet_c7_r1" position="-0.000206512 0.0274808 -0.0101405"/>
+      <node name="facet_c7_r2" position="-0.00598452 0.018065 -0.00797122"/>
+      <node name="facet_c7_r3" position="0.00416201 0.0174542 -0.0128112"/>
+      <node name="cl_c7_r" position="-0.00428132 0.024217 -0.00858802"/>
+      <node name="facet_c7_l1" position="-0.000206512 -0.0274808 -0.0101405"/>
+      <node name="facet_c7_l2" position="-0.00598452 -0.018065 -0.00797122"/>
+      <node name="facet_c7_l3" position="0.00416201 -0.0174542 -0.0128112"/>
+      <node name="cl_c7_l" position="-0.00428132 -0.024217 -0.00858802"/>
       <node name="c7_t1_joint" position="0.013456 0 -0.00528"/>
       <node name="omo_hyoid_r2" position="0.039923 0.03774 -0.01481"/>
       <node name="omo_hyoid_l2" position="0.039923 -0.03774 -0.01481"/>
@@ -413,12 +413,12 @@
       <node name="trap_cl_r1" position="0.0321362 0.112146 -0.00248"/>
       <node name="trap_cl_l1" position="0.0321362 -0.112146 -0.00248"/>
     </body>
-    <disc name="disc C7-T1" lower="T1/disc_c7" upper="C7/disc_t1" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="7 9.377" torsion="45.04" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m; C6-C7's targets); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
+    <disc name="disc C7-T1" lower="T1/disc_c7" upper="C7/disc_t1" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="7 9.377" torsion="44.43" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m; C6-C7's targets); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
     <disc name="disc C6-C7" lower="C7/disc_c6" upper="C6/disc_c7" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="7 8.244" torsion="34.85" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
-    <disc name="disc C5-C6" lower="C6/disc_c5" upper="C5/disc_c6" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="6 3.309" torsion="15.72" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
-    <disc name="disc C4-C5" lower="C5/disc_c4" upper="C4/disc_c5" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="4.6 7.248" torsion="12.33" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
-    <disc name="disc C3-C4" lower="C4/disc_c3" upper="C3/disc_c4" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="4.8 11.31" torsion="16.37" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
-    <disc name="disc C2-C3" lower="C3/disc_c2" upper="C2/disc_c3" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="4.5 15.88" torsion="25.55" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
+    <disc name="disc C5-C6" lower="C6/disc_c5" upper="C5/disc_c6" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="6 3.158" torsion="16.15" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
+    <disc name="disc C4-C5" lower="C5/disc_c4" upper="C4/disc_c5" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="4.6 7.334" torsion="12.67" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
+    <disc name="disc C3-C4" lower="C4/disc_c3" upper="C3/disc_c4" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="4.8 11.18" torsion="16.15" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
+    <disc name="disc C2-C3" lower="C3/disc_c2" upper="C2/disc_c3" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" bending="4.5 16.25" torsion="24.87" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression"/>
     <disc name="disc C1-C2 R" lower="C2/disc_c1_r" upper="C1/disc_c2_r" axial="4e3" axial_tension="3e5" axial_blend="5e-3" bending="1 3.412" torsion="0.4" shear="1.6e4 1.6e4" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m; axial stiffness, distraction law and shear factor chosen on a grid: docs/models.md#c1-c2)"/>
     <disc name="disc C1-C2 L" lower="C2/disc_c1_l" upper="C1/disc_c2_l" axial="4e3" axial_tension="3e5" axial_blend="5e-3" bending="1 3.412" torsion="0.4" shear="1.6e4 1.6e4" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m; axial stiffness, distraction law and shear factor chosen on a grid: docs/models.md#c1-c2)"/>
     <disc name="disc Head-C1" lower="C1/disc_head" upper="Head/disc_c1" axial="5e5" bending="4.7 3" torsion="8.684" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m)"/>
@@ -427,49 +427,49 @@
     <spring name="LF C7-T1" type="tension" from="T1/lf_c7" to="C7/lf_t1" k1="12848.2" k2="6.9526e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), LF pooled; geometry: docs/models.md#geometry"/>
     <spring name="ISL C7-T1" type="tension" from="T1/isl_c7" to="C7/isl_t1" k1="4378.82" k2="2.25554e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ISL pooled; geometry: docs/models.md#geometry"/>
     <facet name="facet C7-T1 R" lower="T1/facet_c7_r1 T1/facet_c7_r2 T1/facet_c7_r3" upper="C7/facet_t1_r1 C7/facet_t1_r2 C7/facet_t1_r3" bulk_modulus="661900" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m; C6-C7's targets); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
-    <spring name="CL C7-T1 R" type="tension" from="T1/cl_c7_r" to="C7/cl_t1_r" k1="72736.6" k2="5.94815e+08" damping="0.1" slack_length="0.0102894" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C6-T1; geometry: docs/models.md#geometry; slack 2.15 mm: calibrated: docs/models.md#discs (segment C7-T1)"/>
+    <spring name="CL C7-T1 R" type="tension" from="T1/cl_c7_r" to="C7/cl_t1_r" k1="72736.6" k2="5.94815e+08" damping="0.1" slack_length="0.0141334" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C6-T1; geometry: docs/models.md#geometry; slack 5.99 mm: calibrated: docs/models.md#discs (segment C7-T1)"/>
     <facet name="facet C7-T1 L" lower="T1/facet_c7_l3 T1/facet_c7_l2 T1/facet_c7_l1" upper="C7/facet_t1_l3 C7/facet_t1_l2 C7/facet_t1_l1" bulk_modulus="661900" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m; C6-C7's targets); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
-    <spring name="CL C7-T1 L" type="tension" from="T1/cl_c7_l" to="C7/cl_t1_l" k1="72736.6" k2="5.94815e+08" damping="0.1" slack_length="0.0102894" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C6-T1; geometry: docs/models.md#geometry; slack 2.15 mm: calibrated: docs/models.md#discs (segment C7-T1)"/>
+    <spring name="CL C7-T1 L" type="tension" from="T1/cl_c7_l" to="C7/cl_t1_l" k1="72736.6" k2="5.94815e+08" damping="0.1" slack_length="0.0141334" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C6-T1; geometry: docs/models.md#geometry; slack 5.99 mm: calibrated: docs/models.md#discs (segment C7-T1)"/>
     <spring name="ALL C6-C7" type="tension" from="C7/all_c6" to="C6/all_c7" k1="50195.3" k2="8.64015e+09" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ALL pooled; geometry: docs/models.md#geometry"/>
     <spring name="PLL C6-C7" type="tension" from="C7/pll_c6" to="C6/pll_c7" k1="132392" k2="0" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), PLL pooled; geometry: docs/models.md#geometry"/>
     <spring name="LF C6-C7" type="tension" from="C7/lf_c6" to="C6/lf_c7" k1="12848.2" k2="6.9526e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), LF pooled; geometry: docs/models.md#geometry"/>
     <spring name="ISL C6-C7" type="tension" from="C7/isl_c6" to="C6/isl_c7" k1="4378.82" k2="2.25554e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ISL pooled; geometry: docs/models.md#geometry"/>
-    <facet name="facet C6-C7 R" lower="C7/facet_c6_r1 C7/facet_c6_r2 C7/facet_c6_r3" upper="C6/facet_c7_r1 C6/facet_c7_r2 C6/facet_c7_r3" bulk_modulus="1.519e+06" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
-    <spring name="CL C6-C7 R" type="tension" from="C7/cl_c6_r" to="C6/cl_c7_r" k1="72736.6" k2="5.94815e+08" damping="0.1" slack_length="0.0102894" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C6-T1; geometry: docs/models.md#geometry; slack 2.15 mm: calibrated: docs/models.md#discs (segment C6-C7)"/>
-    <facet name="facet C6-C7 L" lower="C7/facet_c6_l3 C7/facet_c6_l2 C7/facet_c6_l1" upper="C6/facet_c7_l3 C6/facet_c7_l2 C6/facet_c7_l1" bulk_modulus="1.519e+06" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
-    <spring name="CL C6-C7 L" type="tension" from="C7/cl_c6_l" to="C6/cl_c7_l" k1="72736.6" k2="5.94815e+08" damping="0.1" slack_length="0.0102894" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C6-T1; geometry: docs/models.md#geometry; slack 2.15 mm: calibrated: docs/models.md#discs (segment C6-C7)"/>
+    <facet name="facet C6-C7 R" lower="C7/facet_c6_r1 C7/facet_c6_r2 C7/facet_c6_r3" upper="C6/facet_c7_r1 C6/facet_c7_r2 C6/facet_c7_r3" bulk_modulus="1.467e+06" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
+    <spring name="CL C6-C7 R" type="tension" from="C7/cl_c6_r" to="C6/cl_c7_r" k1="72736.6" k2="5.94815e+08" damping="0.1" slack_length="0.0141334" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C6-T1; geometry: docs/models.md#geometry; slack 5.99 mm: calibrated: docs/models.md#discs (segment C6-C7)"/>
+    <facet name="facet C6-C7 L" lower="C7/facet_c6_l3 C7/facet_c6_l2 C7/facet_c6_l1" upper="C6/facet_c7_l3 C6/facet_c7_l2 C6/facet_c7_l1" bulk_modulus="1.467e+06" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
+    <spring name="CL C6-C7 L" type="tension" from="C7/cl_c6_l" to="C6/cl_c7_l" k1="72736.6" k2="5.94815e+08" damping="0.1" slack_length="0.0141334" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C6-T1; geometry: docs/models.md#geometry; slack 5.99 mm: calibrated: docs/models.md#discs (segment C6-C7)"/>
     <spring name="ALL C5-C6" type="tension" from="C6/all_c5" to="C5/all_c6" k1="50195.3" k2="8.64015e+09" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ALL pooled; geometry: docs/models.md#geometry"/>
     <spring name="PLL C5-C6" type="tension" from="C6/pll_c5" to="C5/pll_c6" k1="132392" k2="0" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), PLL pooled; geometry: docs/models.md#geometry"/>
     <spring name="LF C5-C6" type="tension" from="C6/lf_c5" to="C5/lf_c6" k1="12848.2" k2="6.9526e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), LF pooled; geometry: docs/models.md#geometry"/>
     <spring name="ISL C5-C6" type="tension" from="C6/isl_c5" to="C5/isl_c6" k1="4378.82" k2="2.25554e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ISL pooled; geometry: docs/models.md#geometry"/>
-    <facet name="facet C5-C6 R" lower="C6/facet_c5_r1 C6/facet_c5_r2 C6/facet_c5_r3" upper="C5/facet_c6_r1 C5/facet_c6_r2 C5/facet_c6_r3" bulk_modulus="3.977e+07" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
-    <spring name="CL C5-C6 R" type="tension" from="C6/cl_c5_r" to="C5/cl_c6_r" k1="17397.7" k2="4.44792e+09" damping="0.1" slack_length="0.0103954" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C4-C6; geometry: docs/models.md#geometry; slack 2.26 mm: calibrated: docs/models.md#discs (segment C5-C6)"/>
-    <facet name="facet C5-C6 L" lower="C6/facet_c5_l3 C6/facet_c5_l2 C6/facet_c5_l1" upper="C5/facet_c6_l3 C5/facet_c6_l2 C5/facet_c6_l1" bulk_modulus="3.977e+07" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
-    <spring name="CL C5-C6 L" type="tension" from="C6/cl_c5_l" to="C5/cl_c6_l" k1="17397.7" k2="4.44792e+09" damping="0.1" slack_length="0.0103954" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C4-C6; geometry: docs/models.md#geometry; slack 2.26 mm: calibrated: docs/models.md#discs (segment C5-C6)"/>
+    <facet name="facet C5-C6 R" lower="C6/facet_c5_r1 C6/facet_c5_r2 C6/facet_c5_r3" upper="C5/facet_c6_r1 C5/facet_c6_r2 C5/facet_c6_r3" bulk_modulus="6.408e+06" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
+    <spring name="CL C5-C6 R" type="tension" from="C6/cl_c5_r" to="C5/cl_c6_r" k1="17397.7" k2="4.44792e+09" damping="0.1" slack_length="0.0104424" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C4-C6; geometry: docs/models.md#geometry; slack 2.3 mm: calibrated: docs/models.md#discs (segment C5-C6)"/>
+    <facet name="facet C5-C6 L" lower="C6/facet_c5_l3 C6/facet_c5_l2 C6/facet_c5_l1" upper="C5/facet_c6_l3 C5/facet_c6_l2 C5/facet_c6_l1" bulk_modulus="6.408e+06" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
+    <spring name="CL C5-C6 L" type="tension" from="C6/cl_c5_l" to="C5/cl_c6_l" k1="17397.7" k2="4.44792e+09" damping="0.1" slack_length="0.0104424" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C4-C6; geometry: docs/models.md#geometry; slack 2.3 mm: calibrated: docs/models.md#discs (segment C5-C6)"/>
     <spring name="ALL C4-C5" type="tension" from="C5/all_c4" to="C4/all_c5" k1="50195.3" k2="8.64015e+09" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ALL pooled; geometry: docs/models.md#geometry"/>
     <spring name="PLL C4-C5" type="tension" from="C5/pll_c4" to="C4/pll_c5" k1="132392" k2="0" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), PLL pooled; geometry: docs/models.md#geometry"/>
     <spring name="LF C4-C5" type="tension" from="C5/lf_c4" to="C4/lf_c5" k1="12848.2" k2="6.9526e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), LF pooled; geometry: docs/models.md#geometry"/>
     <spring name="ISL C4-C5" type="tension" from="C5/isl_c4" to="C4/isl_c5" k1="4378.82" k2="2.25554e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ISL pooled; geometry: docs/models.md#geometry"/>
-    <facet name="facet C4-C5 R" lower="C5/facet_c4_r1 C5/facet_c4_r2 C5/facet_c4_r3" upper="C4/facet_c5_r1 C4/facet_c5_r2 C4/facet_c5_r3" bulk_modulus="182700" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
+    <facet name="facet C4-C5 R" lower="C5/facet_c4_r1 C5/facet_c4_r2 C5/facet_c4_r3" upper="C4/facet_c5_r1 C4/facet_c5_r2 C4/facet_c5_r3" bulk_modulus="100600" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
     <spring name="CL C4-C5 R" type="tension" from="C5/cl_c4_r" to="C4/cl_c5_r" k1="17397.7" k2="4.44792e+09" damping="0.1" slack_length="0.0141334" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C4-C6; geometry: docs/models.md#geometry; slack 5.99 mm: calibrated: docs/models.md#discs (segment C4-C5)"/>
-    <facet name="facet C4-C5 L" lower="C5/facet_c4_l3 C5/facet_c4_l2 C5/facet_c4_l1" upper="C4/facet_c5_l3 C4/facet_c5_l2 C4/facet_c5_l1" bulk_modulus="182700" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
+    <facet name="facet C4-C5 L" lower="C5/facet_c4_l3 C5/facet_c4_l2 C5/facet_c4_l1" upper="C4/facet_c5_l3 C4/facet_c5_l2 C4/facet_c5_l1" bulk_modulus="100600" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
     <spring name="CL C4-C5 L" type="tension" from="C5/cl_c4_l" to="C4/cl_c5_l" k1="17397.7" k2="4.44792e+09" damping="0.1" slack_length="0.0141334" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C4-C6; geometry: docs/models.md#geometry; slack 5.99 mm: calibrated: docs/models.md#discs (segment C4-C5)"/>
     <spring name="ALL C3-C4" type="tension" from="C4/all_c3" to="C3/all_c4" k1="50195.3" k2="8.64015e+09" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ALL pooled; geometry: docs/models.md#geometry"/>
     <spring name="PLL C3-C4" type="tension" from="C4/pll_c3" to="C3/pll_c4" k1="132392" k2="0" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), PLL pooled; geometry: docs/models.md#geometry"/>
     <spring name="LF C3-C4" type="tension" from="C4/lf_c3" to="C3/lf_c4" k1="12848.2" k2="6.9526e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), LF pooled; geometry: docs/models.md#geometry"/>
     <spring name="ISL C3-C4" type="tension" from="C4/isl_c3" to="C3/isl_c4" k1="4378.82" k2="2.25554e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ISL pooled; geometry: docs/models.md#geometry"/>
-    <facet name="facet C3-C4 R" lower="C4/facet_c3_r1 C4/facet_c3_r2 C4/facet_c3_r3" upper="C3/facet_c4_r1 C3/facet_c4_r2 C3/facet_c4_r3" bulk_modulus="122700" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
-    <spring name="CL C3-C4 R" type="tension" from="C4/cl_c3_r" to="C3/cl_c4_r" k1="59447.8" k2="9.60367e+08" damping="0.1" slack_length="0.0141334" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C2-C4; geometry: docs/models.md#geometry; slack 5.99 mm: calibrated: docs/models.md#discs (segment C3-C4)"/>
-    <facet name="facet C3-C4 L" lower="C4/facet_c3_l3 C4/facet_c3_l2 C4/facet_c3_l1" upper="C3/facet_c4_l3 C3/facet_c4_l2 C3/facet_c4_l1" bulk_modulus="122700" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
-    <spring name="CL C3-C4 L" type="tension" from="C4/cl_c3_l" to="C3/cl_c4_l" k1="59447.8" k2="9.60367e+08" damping="0.1" slack_length="0.0141334" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C2-C4; geometry: docs/models.md#geometry; slack 5.99 mm: calibrated: docs/models.md#discs (segment C3-C4)"/>
+    <facet name="facet C3-C4 R" lower="C4/facet_c3_r1 C4/facet_c3_r2 C4/facet_c3_r3" upper="C3/facet_c4_r1 C3/facet_c4_r2 C3/facet_c4_r3" bulk_modulus="121300" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
+    <spring name="CL C3-C4 R" type="tension" from="C4/cl_c3_r" to="C3/cl_c4_r" k1="59447.8" k2="9.60367e+08" damping="0.1" slack_length="0.0118714" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C2-C4; geometry: docs/models.md#geometry; slack 3.73 mm: calibrated: docs/models.md#discs (segment C3-C4)"/>
+    <facet name="facet C3-C4 L" lower="C4/facet_c3_l3 C4/facet_c3_l2 C4/facet_c3_l1" upper="C3/facet_c4_l3 C3/facet_c4_l2 C3/facet_c4_l1" bulk_modulus="121300" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
+    <spring name="CL C3-C4 L" type="tension" from="C4/cl_c3_l" to="C3/cl_c4_l" k1="59447.8" k2="9.60367e+08" damping="0.1" slack_length="0.0118714" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C2-C4; geometry: docs/models.md#geometry; slack 3.73 mm: calibrated: docs/models.md#discs (segment C3-C4)"/>
     <spring name="ALL C2-C3" type="tension" from="C3/all_c2" to="C2/all_c3" k1="50195.3" k2="8.64015e+09" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ALL pooled; geometry: docs/models.md#geometry"/>
     <spring name="PLL C2-C3" type="tension" from="C3/pll_c2" to="C2/pll_c3" k1="132392" k2="0" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), PLL pooled; geometry: docs/models.md#geometry"/>
     <spring name="LF C2-C3" type="tension" from="C3/lf_c2" to="C2/lf_c3" k1="12848.2" k2="6.9526e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), LF pooled; geometry: docs/models.md#geometry"/>
     <spring name="ISL C2-C3" type="tension" from="C3/isl_c2" to="C2/isl_c3" k1="4378.82" k2="2.25554e+08" damping="0.1" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), ISL pooled; geometry: docs/models.md#geometry"/>
     <facet name="facet C2-C3 R" lower="C3/facet_c2_r1 C3/facet_c2_r2 C3/facet_c2_r3" upper="C2/facet_c3_r1 C2/facet_c3_r2 C2/facet_c3_r3" bulk_modulus="100600" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
-    <spring name="CL C2-C3 R" type="tension" from="C3/cl_c2_r" to="C2/cl_c3_r" k1="59447.8" k2="9.60367e+08" damping="0.1" slack_length="0.0141334" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C2-C4; geometry: docs/models.md#geometry; slack 5.99 mm: calibrated: docs/models.md#discs (segment C2-C3)"/>
+    <spring name="CL C2-C3 R" type="tension" from="C3/cl_c2_r" to="C2/cl_c3_r" k1="59447.8" k2="9.60367e+08" damping="0.1" slack_length="0.0119654" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C2-C4; geometry: docs/models.md#geometry; slack 3.83 mm: calibrated: docs/models.md#discs (segment C2-C3)"/>
     <facet name="facet C2-C3 L" lower="C3/facet_c2_l3 C3/facet_c2_l2 C3/facet_c2_l1" upper="C2/facet_c3_l3 C2/facet_c3_l2 C2/facet_c3_l1" bulk_modulus="100600" damping="1e-4" pressure_law="hyperbolic" instantaneous_modulus="4e+07" relaxation_time="1000" source="bulk modulus: calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); pressure law, instantaneous modulus and relaxation time: docs/models.md#facets; damping: HSM-PC Appendix D example (1e-4 s); geometry: docs/models.md#geometry"/>
-    <spring name="CL C2-C3 L" type="tension" from="C3/cl_c2_l" to="C2/cl_c3_l" k1="59447.8" k2="9.60367e+08" damping="0.1" slack_length="0.0141334" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C2-C4; geometry: docs/models.md#geometry; slack 5.99 mm: calibrated: docs/models.md#discs (segment C2-C3)"/>
+    <spring name="CL C2-C3 L" type="tension" from="C3/cl_c2_l" to="C2/cl_c3_l" k1="59447.8" k2="9.60367e+08" damping="0.1" slack_length="0.0119654" source="Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md), CL C2-C4; geometry: docs/models.md#geometry; slack 3.83 mm: calibrated: docs/models.md#discs (segment C2-C3)"/>
     <spring name="alar R" type="tension" from="C2/dens_tip" to="Head/alar_r" k1="49711.3" k2="1.61339e+09" damping="0.1" source="no stiffness data (models/sources/upper_cervical_ligaments.csv); analogue: the pooled CL fit of Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md); geometry: docs/models.md#upper-cervical"/>
     <spring name="alar L" type="tension" from="C2/dens_tip" to="Head/alar_l" k1="49711.3" k2="1.61339e+09" damping="0.1" source="no stiffness data (models/sources/upper_cervical_ligaments.csv); analogue: the pooled CL fit of Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md); geometry: docs/models.md#upper-cervical"/>
     <spring name="apical" type="tension" from="C2/dens_tip" to="Head/basion" k1="4378.82" k2="2.25554e+08" damping="0.1" source="no stiffness data (models/sources/upper_cervical_ligaments.csv); analogue: the pooled ISL fit of Mattucci and Cronin 2015 J Mech Behav Biomed Mater 41:251 quasi-static tests, cubic fit (docs/ligaments.md); geometry: docs/models.md#upper-cervical"/>

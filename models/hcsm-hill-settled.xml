@@ -1,17 +1,17 @@
 <?xml version="1.0"?>
 <!-- A settled state written by hsm settle; not to be edited. -->
-<hsm_state version="1" fingerprint="953f7316aefc4075" model="" time="0" method="dynamic" settle_time="1.95" scenario="examples/scenarios/nbdl-frontal-15g-hill.xml" nq="59" nu="51" nz="156">
+<hsm_state version="1" fingerprint="32d683a4c6c1613d" model="" time="0" method="dynamic" settle_time="1.9399999999999999" scenario="examples/scenarios/nbdl-frontal-15g-hill.xml" nq="59" nu="51" nz="156">
   <q>
-      0.984177558167046 -1.7271806397966141e-05 -0.17718502641222345 -1.0818862007734067e-05 0.040630719605729462 -5.7994376967191304e-06
-      -0.52706704040380359 0.98550513830068975 -2.0175775781339954e-05 -0.16964557758934892 -1.1521461319279596e-05 -0.013857427397454682
-      -2.4073282494164807e-06 -0.46624635679934578 0.98463264207935908 -1.5852866944375213e-05 -0.17463836876292807 -3.9836160158626154e-06
-      -0.015642049050894988 -1.5792115221795427e-06 -0.45239786422447714 0.98692607207367689 -1.2613061279641446e-05 -0.16117359623353414
-      -3.2586353439089015e-06 -0.020738382225850383 -1.0405737541090482e-06 -0.43820585889988467 0.98856091098571652 -1.0194636613635789e-05
-      -0.15082216422394515 -2.3692019133562093e-06 -0.028102952703867815 -6.0466114426316507e-07 -0.42406296640298102 0.99182842705547281
-      -7.3458980321805289e-06 -0.12757888260851255 -1.031798997992783e-06 -0.037344916926431777 -2.1188053836975077e-07 -0.40634550262428137
-      0.99603034846815508 -3.5868774515469829e-06 -0.089014296096752127 -5.3304971422920367e-07 -0.046075088086703714 -5.2945364825267009e-11
-      -0.38976978734903506 0.99880498614170299 -4.0770170284698124e-07 -0.048873302086114852 1.2425702144303476e-07 -0.05297729242648324
-      2.768820087679435e-08 -0.3742549210428775 0 0 3.7010271575547972e-18
+      0.98418797538827807 -1.6656737142308559e-05 -0.17712715413368793 -9.6142571819731307e-06 0.040634854660160563 -5.5443558286896094e-06
+      -0.52706826405616747 0.98552409273860608 -1.9231294036836606e-05 -0.16953543115385142 -1.0242573196635253e-05 -0.013845027332400079
+      -2.3480331192017317e-06 -0.46623927259590997 0.98466473204830907 -1.5498303678732354e-05 -0.17445734498897922 -3.652258511782958e-06
+      -0.015623885042327897 -1.5827980409522442e-06 -0.45238811582358984 0.98693436901980547 -1.3045686041726386e-05 -0.16112278271115468
+      -2.9398337154441826e-06 -0.020708311016136093 -1.0610113290113181e-06 -0.43819288903807246 0.98857212114388204 -1.065065926740809e-05
+      -0.15074866903277587 -2.0444421048785258e-06 -0.02807604562478188 -6.1497443819421816e-07 -0.42405077798285057 0.99179824999899391
+      -7.3056658559554647e-06 -0.1278132669445271 -8.6139338599505488e-07 -0.037325195148798722 -2.0799349676992135e-07 -0.40634194685352543
+      0.99602651812196785 -3.5248475594293567e-06 -0.089057145783030117 -4.2368125326123522e-07 -0.046074317616366857 6.0702515429487366e-10
+      -0.38977035278653122 0.99880415676696188 -3.8064826879092874e-07 -0.048890249186174184 1.7268827204014526e-07 -0.052977249985992438
+      2.7451142940929045e-08 -0.37425524812187849 0 0 3.7010271575547972e-18
     </q>
   <u>
       0 0 0 0 0 0
@@ -26,102 +26,102 @@
     </u>
   <z>
       0 0 0 0 0 0
-      0.064227263935079382 0.064324332937837125 0.11692965552409629 0.11701525848409222 0 0
-      0.010000000551841895 0 0.010000000551841895 0 0.010000000129393682 0
-      0.010000000129393682 0 0.010000000033210004 0 0.010000000033210004 0
-      0.010000000113710966 0 0.010000000113710966 0 0.010000000000729609 0
-      0.010000000000729609 0 0.010000000024520022 0 0.010000000024520022 0
+      0.029252914443877454 0.029391782377652276 0.11479862795558715 0.1148867330336133 0.011876063112273405 0.011960336851020492
+      0.010000000603615174 0 0.010000000603615174 0 0.010000000144910412 0
+      0.010000000144910412 0 0.010000000037547576 0 0.010000000037547576 0
+      0.01000000013316737 0 0.01000000013316737 0 0.010000000002904774 0
+      0.010000000002904774 0 0.010000000031263025 0 0.010000000031263025 0
       0.01 0 0.01 0 0.01 0
       0.01 0 0.01 0 0.01 0
-      0.01 0 0.01 0 0.010000000016353643 0
-      0.010000000016353643 0 0.010000000057401025 0 0.010000000057401025 0
-      0.036559567169213832 0 0.036555939504005618 0 0.053124649442875933 0
-      0.053114967795900823 0 0.010000000145758987 0 0.010000000145758987 0
-      0.010000000152585755 0 0.010000000152585755 0 0.01 0
+      0.01 0 0.01 0 0.010000000018679983 0
+      0.010000000018679983 0 0.010000000063838999 0 0.010000000063838999 0
+      0.036641462872148103 0 0.03663767027689363 0 0.053132137692565459 0
+      0.053122225088563603 0 0.01000000016396816 0 0.01000000016396816 0
+      0.010000000173418282 0 0.010000000173418282 0 0.01 0
       0.01 0 0.01 0 0.01 0
-      0.012541412860100463 0 0.012531961349583887 0 0.024721595461956188 0
-      0.024718519510899088 0 0.01 0 0.01 0
-      0.010000000039755324 0 0.010000000039755324 0 0.010000003038501274 0
-      0.010000003038501624 0 0.010000000174590457 0 0.010000000174590457 0
+      0.012513780991604511 0 0.012504469139260394 0 0.024743009114619869 0
+      0.024739717067447257 0 0.01 0 0.01 0
+      0.010000000045113389 0 0.010000000045113389 0 0.010000003502434178 0
+      0.010000003502434221 0 0.010000000196188191 0 0.010000000196188191 0
       0.01 0 0.01 0 0.01 0
       0.01 0 0.01 0 0.01 0
-      0.010000001786013391 0 0.010000001786013291 0 0.053543059480577575 0
-      0.053537079497745187 0 0.067348983444773455 0 0.067346455647429415 0
-      0.040386809803980996 0 0.040381790381500395 0 0.043381724316402394 0
-      0.043374932951922206 0 0.018038530225207874 0 0.018036007577772208 0
+      0.010000001990465393 0 0.010000001990465383 0 0.053510602268482386 0
+      0.053504166376497332 0 0.067309747884025314 0 0.067306902084842982 0
+      0.040342234208545782 0 0.040338032843185462 0 0.043374180783335978 0
+      0.043367800760098142 0 0.018046248933797814 0 0.018043580308074753 0
       0.01 0 0.01 0 0.01 0
-      0.01 0 0.010000000011590201 0 0.010000000011590201 0
+      0.01 0 0.010000000014555857 0 0.010000000014555857 0
     </z>
-  <muscle name="Geniohyoid R" passive="false" hold_stimulus="0.010000000551841895" control_length="0.040609590997718423"/>
-  <muscle name="Geniohyoid L" passive="false" hold_stimulus="0.010000000551841895" control_length="0.040609512201786976"/>
-  <muscle name="Mylohyoid_Ant R" passive="false" hold_stimulus="0.010000000129393682" control_length="0.022132185478519813"/>
-  <muscle name="Mylohyoid_Ant L" passive="false" hold_stimulus="0.010000000129393682" control_length="0.022132871503208962"/>
-  <muscle name="Mylohyoid_Post R" passive="false" hold_stimulus="0.010000000033210004" control_length="0.041585267642280536"/>
-  <muscle name="Mylohyoid_Post L" passive="false" hold_stimulus="0.010000000033210004" control_length="0.041585808909799481"/>
-  <muscle name="Omo_hyoid R" passive="false" hold_stimulus="0.010000000113710966" control_length="0.058801584205218124"/>
-  <muscle name="Omo_hyoid L" passive="false" hold_stimulus="0.010000000113710966" control_length="0.058800531630741601"/>
-  <muscle name="SternoThyroid R" passive="false" hold_stimulus="0.010000000000729609" control_length="0.073707601474564732"/>
-  <muscle name="SternoThyroid L" passive="false" hold_stimulus="0.010000000000729609" control_length="0.073706929127778639"/>
-  <muscle name="Sterno_hyoid R" passive="false" hold_stimulus="0.010000000024520022" control_length="0.088634000820391121"/>
-  <muscle name="Sterno_hyoid L" passive="false" hold_stimulus="0.010000000024520022" control_length="0.088633556860169008"/>
-  <muscle name="Stylohyoid_Med R" passive="false" hold_stimulus="0.01" control_length="0.061717566474111217"/>
-  <muscle name="Stylohyoid_Med L" passive="false" hold_stimulus="0.01" control_length="0.061717990002445558"/>
-  <muscle name="Stylohyoid_Lat R" passive="false" hold_stimulus="0.01" control_length="0.067636810213622389"/>
-  <muscle name="Stylohyoid_Lat L" passive="false" hold_stimulus="0.01" control_length="0.067637231173257775"/>
-  <muscle name="cleid_mast R" passive="false" hold_stimulus="0.01" control_length="0.14187128966438389"/>
-  <muscle name="cleid_mast L" passive="false" hold_stimulus="0.01" control_length="0.14186771539918536"/>
-  <muscle name="cleid_occ R" passive="false" hold_stimulus="0.01" control_length="0.1685106454186493"/>
-  <muscle name="cleid_occ L" passive="false" hold_stimulus="0.01" control_length="0.16850750772380402"/>
-  <muscle name="digastric_ant R" passive="false" hold_stimulus="0.010000000016353643" control_length="0.013837214408322782"/>
-  <muscle name="digastric_ant L" passive="false" hold_stimulus="0.010000000016353643" control_length="0.013837957731999416"/>
-  <muscle name="digastric_post R" passive="false" hold_stimulus="0.010000000057401025" control_length="0.05350220301496459"/>
-  <muscle name="digastric_post L" passive="false" hold_stimulus="0.010000000057401025" control_length="0.053502444480216599"/>
-  <muscle name="iliocost_cerv_c5rib R" passive="false" hold_stimulus="0.036559567169213832" control_length="0.11033445690548216"/>
-  <muscle name="iliocost_cerv_c5rib L" passive="false" hold_stimulus="0.036555939504005618" control_length="0.1103336560874929"/>
-  <muscle name="levator_scap R" passive="false" hold_stimulus="0.053124649442875933" control_length="0.13812631954120802"/>
-  <muscle name="levator_scap L" passive="false" hold_stimulus="0.053114967795900823" control_length="0.13812387248688343"/>
-  <muscle name="long_cap_sklc4 R" passive="false" hold_stimulus="0.010000000145758987" control_length="0.075781030491222034"/>
-  <muscle name="long_cap_sklc4 L" passive="false" hold_stimulus="0.010000000145758987" control_length="0.0757799068226164"/>
-  <muscle name="long_col_c1c5 R" passive="false" hold_stimulus="0.010000000152585755" control_length="0.070306378773629899"/>
-  <muscle name="long_col_c1c5 L" passive="false" hold_stimulus="0.010000000152585755" control_length="0.0703049521194275"/>
-  <muscle name="long_col_c1thx R" passive="false" hold_stimulus="0.01" control_length="0.1689112877591403"/>
-  <muscle name="long_col_c1thx L" passive="false" hold_stimulus="0.01" control_length="0.16891089737706505"/>
-  <muscle name="long_col_c5thx R" passive="false" hold_stimulus="0.01" control_length="0.1080945860923696"/>
-  <muscle name="long_col_c5thx L" passive="false" hold_stimulus="0.01" control_length="0.10809392622124406"/>
-  <muscle name="longissi_cap_sklc6 R" passive="false" hold_stimulus="0.012541412860100463" control_length="0.098178445322574984"/>
-  <muscle name="longissi_cap_sklc6 L" passive="false" hold_stimulus="0.012531961349583887" control_length="0.09817653875470321"/>
-  <muscle name="longissi_cerv_c4thx R" passive="false" hold_stimulus="0.024721595461956188" control_length="0.17777192774002676"/>
-  <muscle name="longissi_cerv_c4thx L" passive="false" hold_stimulus="0.024718519510899088" control_length="0.17777085602201215"/>
-  <muscle name="obl_cap_inf R" passive="false" hold_stimulus="0.01" control_length="0.052677173775848726"/>
-  <muscle name="obl_cap_inf L" passive="false" hold_stimulus="0.01" control_length="0.052676626188274171"/>
-  <muscle name="obl_cap_sup R" passive="false" hold_stimulus="0.010000000039755324" control_length="0.043998384641187806"/>
-  <muscle name="obl_cap_sup L" passive="false" hold_stimulus="0.010000000039755324" control_length="0.043998610177186155"/>
-  <muscle name="rectcap_post_maj R" passive="false" hold_stimulus="0.010000003038501274" control_length="0.054681720730405413"/>
-  <muscle name="rectcap_post_maj L" passive="false" hold_stimulus="0.010000003038501624" control_length="0.054681640996924019"/>
-  <muscle name="rectcap_post_min R" passive="false" hold_stimulus="0.010000000174590457" control_length="0.03394876533581806"/>
-  <muscle name="rectcap_post_min L" passive="false" hold_stimulus="0.010000000174590457" control_length="0.033948852769962401"/>
-  <muscle name="scalenus_ant R" passive="false" hold_stimulus="0.01" control_length="0.095274123294761592"/>
-  <muscle name="scalenus_ant L" passive="false" hold_stimulus="0.01" control_length="0.095272862553223855"/>
-  <muscle name="scalenus_med R" passive="false" hold_stimulus="0.01" control_length="0.10851326129764212"/>
-  <muscle name="scalenus_med L" passive="false" hold_stimulus="0.01" control_length="0.10851146851937958"/>
-  <muscle name="scalenus_post R" passive="false" hold_stimulus="0.01" control_length="0.12968496648635275"/>
-  <muscle name="scalenus_post L" passive="false" hold_stimulus="0.01" control_length="0.12968399475753722"/>
-  <muscle name="semi_cap_sklc5 R" passive="false" hold_stimulus="0.010000001786013391" control_length="0.10619274839393258"/>
-  <muscle name="semi_cap_sklc5 L" passive="false" hold_stimulus="0.010000001786013291" control_length="0.10619219644684126"/>
-  <muscle name="semi_cap_sklthx R" passive="false" hold_stimulus="0.053543059480577575" control_length="0.14598951238993163"/>
-  <muscle name="semi_cap_sklthx L" passive="false" hold_stimulus="0.053537079497745187" control_length="0.14598787658933643"/>
-  <muscle name="semi_cerv_c3thx R" passive="false" hold_stimulus="0.067348983444773455" control_length="0.097992132932007828"/>
-  <muscle name="semi_cerv_c3thx L" passive="false" hold_stimulus="0.067346455647429415" control_length="0.097991684721318986"/>
-  <muscle name="splen_cap_sklc6 R" passive="false" hold_stimulus="0.040386809803980996" control_length="0.12104256334182779"/>
-  <muscle name="splen_cap_sklc6 L" passive="false" hold_stimulus="0.040381790381500395" control_length="0.12104138339808442"/>
-  <muscle name="splen_cap_sklthx R" passive="false" hold_stimulus="0.043381724316402394" control_length="0.18240552700536133"/>
-  <muscle name="splen_cap_sklthx L" passive="false" hold_stimulus="0.043374932951922206" control_length="0.18240315020316697"/>
-  <muscle name="splen_cerv_c3thx R" passive="false" hold_stimulus="0.018038530225207874" control_length="0.20869671709488188"/>
-  <muscle name="splen_cerv_c3thx L" passive="false" hold_stimulus="0.018036007577772208" control_length="0.20869570222547762"/>
-  <muscle name="stern_mast R" passive="false" hold_stimulus="0.01" control_length="0.16477682119777257"/>
-  <muscle name="stern_mast L" passive="false" hold_stimulus="0.01" control_length="0.1647753619290335"/>
-  <muscle name="trap_acr R" passive="false" hold_stimulus="0.01" control_length="0.1733464046939856"/>
-  <muscle name="trap_acr L" passive="false" hold_stimulus="0.01" control_length="0.17334641202131651"/>
-  <muscle name="trap_cl R" passive="false" hold_stimulus="0.010000000011590201" control_length="0.19803191215150731"/>
-  <muscle name="trap_cl L" passive="false" hold_stimulus="0.010000000011590201" control_length="0.19802844590891469"/>
+  <muscle name="Geniohyoid R" passive="false" hold_stimulus="0.010000000603615174" control_length="0.040602030681180894"/>
+  <muscle name="Geniohyoid L" passive="false" hold_stimulus="0.010000000603615174" control_length="0.040601960560641019"/>
+  <muscle name="Mylohyoid_Ant R" passive="false" hold_stimulus="0.010000000144910412" control_length="0.02212816278321892"/>
+  <muscle name="Mylohyoid_Ant L" passive="false" hold_stimulus="0.010000000144910412" control_length="0.022128772567543448"/>
+  <muscle name="Mylohyoid_Post R" passive="false" hold_stimulus="0.010000000037547576" control_length="0.041581108822065227"/>
+  <muscle name="Mylohyoid_Post L" passive="false" hold_stimulus="0.010000000037547576" control_length="0.04158158947431638"/>
+  <muscle name="Omo_hyoid R" passive="false" hold_stimulus="0.01000000013316737" control_length="0.058822362916523652"/>
+  <muscle name="Omo_hyoid L" passive="false" hold_stimulus="0.01000000013316737" control_length="0.058821337137999155"/>
+  <muscle name="SternoThyroid R" passive="false" hold_stimulus="0.010000000002904774" control_length="0.073705693843344591"/>
+  <muscle name="SternoThyroid L" passive="false" hold_stimulus="0.010000000002904774" control_length="0.073705002343642093"/>
+  <muscle name="Sterno_hyoid R" passive="false" hold_stimulus="0.010000000031263025" control_length="0.088641992995870195"/>
+  <muscle name="Sterno_hyoid L" passive="false" hold_stimulus="0.010000000031263025" control_length="0.08864155545473279"/>
+  <muscle name="Stylohyoid_Med R" passive="false" hold_stimulus="0.01" control_length="0.061716555503187241"/>
+  <muscle name="Stylohyoid_Med L" passive="false" hold_stimulus="0.01" control_length="0.061716931339641554"/>
+  <muscle name="Stylohyoid_Lat R" passive="false" hold_stimulus="0.01" control_length="0.067635832225780498"/>
+  <muscle name="Stylohyoid_Lat L" passive="false" hold_stimulus="0.01" control_length="0.067636205777113836"/>
+  <muscle name="cleid_mast R" passive="false" hold_stimulus="0.01" control_length="0.14186791241557939"/>
+  <muscle name="cleid_mast L" passive="false" hold_stimulus="0.01" control_length="0.1418644328068977"/>
+  <muscle name="cleid_occ R" passive="false" hold_stimulus="0.01" control_length="0.16850375662698572"/>
+  <muscle name="cleid_occ L" passive="false" hold_stimulus="0.01" control_length="0.16850067326989313"/>
+  <muscle name="digastric_ant R" passive="false" hold_stimulus="0.010000000018679983" control_length="0.013835410418421554"/>
+  <muscle name="digastric_ant L" passive="false" hold_stimulus="0.010000000018679983" control_length="0.013836070459648521"/>
+  <muscle name="digastric_post R" passive="false" hold_stimulus="0.010000000063838999" control_length="0.053510078248226442"/>
+  <muscle name="digastric_post L" passive="false" hold_stimulus="0.010000000063838999" control_length="0.053510348750004752"/>
+  <muscle name="iliocost_cerv_c5rib R" passive="false" hold_stimulus="0.036641462872148103" control_length="0.11035077896969578"/>
+  <muscle name="iliocost_cerv_c5rib L" passive="false" hold_stimulus="0.03663767027689363" control_length="0.11034999270762844"/>
+  <muscle name="levator_scap R" passive="false" hold_stimulus="0.053132137692565459" control_length="0.13812722777225259"/>
+  <muscle name="levator_scap L" passive="false" hold_stimulus="0.053122225088563603" control_length="0.13812481188336176"/>
+  <muscle name="long_cap_sklc4 R" passive="false" hold_stimulus="0.01000000016396816" control_length="0.075779190879363897"/>
+  <muscle name="long_cap_sklc4 L" passive="false" hold_stimulus="0.01000000016396816" control_length="0.075778199378217712"/>
+  <muscle name="long_col_c1c5 R" passive="false" hold_stimulus="0.010000000173418282" control_length="0.07030811629854368"/>
+  <muscle name="long_col_c1c5 L" passive="false" hold_stimulus="0.010000000173418282" control_length="0.070306791616339376"/>
+  <muscle name="long_col_c1thx R" passive="false" hold_stimulus="0.01" control_length="0.16891845348312812"/>
+  <muscle name="long_col_c1thx L" passive="false" hold_stimulus="0.01" control_length="0.16891808742989034"/>
+  <muscle name="long_col_c5thx R" passive="false" hold_stimulus="0.01" control_length="0.10809466837473929"/>
+  <muscle name="long_col_c5thx L" passive="false" hold_stimulus="0.01" control_length="0.10809401303408403"/>
+  <muscle name="longissi_cap_sklc6 R" passive="false" hold_stimulus="0.012513780991604511" control_length="0.098172687740389314"/>
+  <muscle name="longissi_cap_sklc6 L" passive="false" hold_stimulus="0.012504469139260394" control_length="0.098170896907789476"/>
+  <muscle name="longissi_cerv_c4thx R" passive="false" hold_stimulus="0.024743009114619869" control_length="0.17777861125469102"/>
+  <muscle name="longissi_cerv_c4thx L" passive="false" hold_stimulus="0.024739717067447257" control_length="0.17777751559515309"/>
+  <muscle name="obl_cap_inf R" passive="false" hold_stimulus="0.01" control_length="0.052677457334505899"/>
+  <muscle name="obl_cap_inf L" passive="false" hold_stimulus="0.01" control_length="0.052676976695144241"/>
+  <muscle name="obl_cap_sup R" passive="false" hold_stimulus="0.010000000045113389" control_length="0.044000170414680545"/>
+  <muscle name="obl_cap_sup L" passive="false" hold_stimulus="0.010000000045113389" control_length="0.044000371164345548"/>
+  <muscle name="rectcap_post_maj R" passive="false" hold_stimulus="0.010000003502434178" control_length="0.054694224005258876"/>
+  <muscle name="rectcap_post_maj L" passive="false" hold_stimulus="0.010000003502434221" control_length="0.05469415549481637"/>
+  <muscle name="rectcap_post_min R" passive="false" hold_stimulus="0.010000000196188191" control_length="0.033953276308550141"/>
+  <muscle name="rectcap_post_min L" passive="false" hold_stimulus="0.010000000196188191" control_length="0.033953353818657307"/>
+  <muscle name="scalenus_ant R" passive="false" hold_stimulus="0.01" control_length="0.095263830987687426"/>
+  <muscle name="scalenus_ant L" passive="false" hold_stimulus="0.01" control_length="0.095262522724213886"/>
+  <muscle name="scalenus_med R" passive="false" hold_stimulus="0.01" control_length="0.1085023949184855"/>
+  <muscle name="scalenus_med L" passive="false" hold_stimulus="0.01" control_length="0.10850054375551026"/>
+  <muscle name="scalenus_post R" passive="false" hold_stimulus="0.01" control_length="0.12968225232541944"/>
+  <muscle name="scalenus_post L" passive="false" hold_stimulus="0.01" control_length="0.1296812863483901"/>
+  <muscle name="semi_cap_sklc5 R" passive="false" hold_stimulus="0.010000001990465393" control_length="0.10618469535479635"/>
+  <muscle name="semi_cap_sklc5 L" passive="false" hold_stimulus="0.010000001990465383" control_length="0.10618415715797322"/>
+  <muscle name="semi_cap_sklthx R" passive="false" hold_stimulus="0.053510602268482386" control_length="0.1459796689183894"/>
+  <muscle name="semi_cap_sklthx L" passive="false" hold_stimulus="0.053504166376497332" control_length="0.14597805330427868"/>
+  <muscle name="semi_cerv_c3thx R" passive="false" hold_stimulus="0.067309747884025314" control_length="0.097984413349783805"/>
+  <muscle name="semi_cerv_c3thx L" passive="false" hold_stimulus="0.067306902084842982" control_length="0.097983940591167759"/>
+  <muscle name="splen_cap_sklc6 R" passive="false" hold_stimulus="0.040342234208545782" control_length="0.12103170342415531"/>
+  <muscle name="splen_cap_sklc6 L" passive="false" hold_stimulus="0.040338032843185462" control_length="0.12103065012224143"/>
+  <muscle name="splen_cap_sklthx R" passive="false" hold_stimulus="0.043374180783335978" control_length="0.18240210478255922"/>
+  <muscle name="splen_cap_sklthx L" passive="false" hold_stimulus="0.043367800760098142" control_length="0.18239988774129021"/>
+  <muscle name="splen_cerv_c3thx R" passive="false" hold_stimulus="0.018046248933797814" control_length="0.20869940556564154"/>
+  <muscle name="splen_cerv_c3thx L" passive="false" hold_stimulus="0.018043580308074753" control_length="0.20869836805513745"/>
+  <muscle name="stern_mast R" passive="false" hold_stimulus="0.01" control_length="0.16477351238099455"/>
+  <muscle name="stern_mast L" passive="false" hold_stimulus="0.01" control_length="0.1647720730881356"/>
+  <muscle name="trap_acr R" passive="false" hold_stimulus="0.01" control_length="0.17334660293781098"/>
+  <muscle name="trap_acr L" passive="false" hold_stimulus="0.01" control_length="0.17334660251523193"/>
+  <muscle name="trap_cl R" passive="false" hold_stimulus="0.010000000014555857" control_length="0.19802180214290505"/>
+  <muscle name="trap_cl L" passive="false" hold_stimulus="0.010000000014555857" control_length="0.19801832581384632"/>
 </hsm_state>

@@ -80,7 +80,7 @@ GEOM = {
     # Panjabi et al. 1993, Spine 18:1298: lower cervical facets inclined about 45 deg to the
     # transverse plane, facing up and back; centres lateral to the canal (about 20-22 mm from the
     # midline) and behind the posterior wall of the body (about 7 mm); area about 0.5-0.6 cm^2.
-    "facet_angle_deg": 45.0,
+    "facet_angle_deg": 45.0,   # used only where FACET_ORIENTATION has no row
     "facet_lateral": 0.021,
     "facet_behind_wall": 0.007,
     "facet_radius": 0.0065,   # circumradius of the equilateral triangle: area 0.55 cm^2
@@ -110,6 +110,21 @@ GEOM = {
 }
 
 # Which HYOID joint joins which pair of our bodies, from the bottom up.
+# Orientation of the lower vertebra's superior articular facets (docs/models.md#geometry): the facet plane's
+# angle with the transverse plane (beta) and, seen from above, the angle of its transverse line with the
+# sagittal plane (alpha: below 90 deg the facet faces back and towards the midline, above 90 back and
+# outwards), the means of the right and left facets of PMC2219934 Table 2 (dry vertebrae; C3 to C7).
+# T1 is not in the table: C7-T1 takes C7's values (Pal et al. 2001, J Anat 198:431: every T1 superior facet
+# faces posterolaterally, as C7's mean does).
+FACET_ORIENTATION = {  # lower vertebra: (beta, alpha) in deg
+    "C3": ((49.5 + 51.7) / 2, (69.8 + 70.9) / 2),
+    "C4": ((44.5 + 45.3) / 2, (77.2 + 79.8) / 2),
+    "C5": ((40.5 + 39.8) / 2, (91.8 + 90.7) / 2),
+    "C6": ((42.3 + 43.2) / 2, (92.3 + 93.5) / 2),
+    "C7": ((44.2 + 45.8) / 2, (94.5 + 94.3) / 2),
+}
+FACET_ORIENTATION["T1"] = FACET_ORIENTATION["C7"]
+
 LEVELS = [  # (joint, lower, upper)
     ("auxt1jnt", "T1", "C7"),
     ("aux7jnt", "C7", "C6"),
@@ -269,7 +284,6 @@ def build(lig, upper_lig, calib, slack):
         f = ligament_fit(lig, kind, level)
         return 'k1="%.6g" k2="%.6g" damping="0.1"' % (f["k1"], f["k2"]), f["source"]
 
-    ang = math.radians(g["facet_angle_deg"])
     for j, lower, upper in LEVELS[:6]:
         t, e = frames[j]
         J = joints[j]
@@ -283,14 +297,18 @@ def build(lig, upper_lig, calib, slack):
             b = M.node(upper, "%s_%s" % (kind.lower(), L), add(J, mul(ap, e), mul(half, t)))
             p, s = ligament_params(kind, level)
             spring("%s %s" % (kind, level), a, b, p, s + "; " + geo, group=(kind, level))
-        n = add(mul(math.cos(ang), t), mul(-math.sin(ang), e))   # lower's superior facet: up and back
-        s_ = add(mul(math.sin(ang), t), mul(math.cos(ang), e))   # in-plane, up and forward
+        beta, alpha = (math.radians(a) for a in FACET_ORIENTATION.get(lower, (g["facet_angle_deg"], 90.0)))
+        gamma = math.pi / 2 - alpha  # > 0: the facet's normal turned from straight back towards the midline
         for side, tag in ((1, "r"), (-1, "l")):
+            back = add(mul(-math.cos(gamma), e), mul(-side * math.sin(gamma), y))  # horizontal, back (and medial)
+            n = unit(add(mul(math.cos(beta), t), mul(math.sin(beta), back)))  # lower's superior facet: up and back
+            s_ = unit(sub(t, mul(dot(t, n), n)))  # in the facet plane, up its slope
+            w = cross(s_, n) if side > 0 else cross(n, s_)  # in the plane, across the slope, towards the side
             c = add(J, mul(-(D / 2 + g["facet_behind_wall"]), e), mul(side * g["facet_lateral"], y))
             lower_nodes, upper_nodes = [], []
             for k, th in enumerate((90.0, 210.0, 330.0)):
                 th = math.radians(th)
-                p = add(c, mul(g["facet_radius"] * math.cos(th), s_), mul(side * g["facet_radius"] * math.sin(th), y))
+                p = add(c, mul(g["facet_radius"] * math.cos(th), s_), mul(g["facet_radius"] * math.sin(th), w))
                 lower_nodes.append(M.node(lower, "facet_%s_%s%d" % (U, tag, k + 1), p))
                 upper_nodes.append(M.node(upper, "facet_%s_%s%d" % (L, tag, k + 1), add(p, mul(g["facet_gap"], n))))
             if side < 0:  # keep the triangles' winding the same seen from the joint

@@ -50,7 +50,7 @@ TEST(HcsmNbdl, RunCompletesWithTheHeadRotationDocsValidationReports)
             tPeak = rec.times()[i];
         }
     }
-    // docs/validation.md: 81.0 deg at 137.0 ms (volunteers 85.8 +- 5.8 deg at 165.4 +- 5.6 ms); the band
+    // docs/validation.md: 80.8 deg at 137.5 ms (volunteers 85.8 +- 5.8 deg at 165.4 +- 5.6 ms); the band
     // claimed for this model is 75-85 deg at 125-145 ms.
     EXPECT_GT(peak, 75.0);
     EXPECT_LT(peak, 85.0);
@@ -60,7 +60,7 @@ TEST(HcsmNbdl, RunCompletesWithTheHeadRotationDocsValidationReports)
 
 // The model's disc limits (docs/models.md#limits: axial strain -0.5, half the disc height). With the
 // discs' stiffening compression side (docs/models.md#disc-compression) only C7-T1 crosses its limit in
-// this run, at 0.1625 s, and is pressed to 60 % of its height at most; the other five stay above it
+// this run, at 0.1645 s, and is compressed by 57 % of its height at most; the other five stay above it
 // (docs/validation.md, "Disc compression"). Before that law all six crossed, C7-T1 first at 0.1205 s,
 // and C7-T1 reached -1.12: its endplate nodes passed each other.
 TEST(HcsmNbdl, OnlyDiscC7T1PassesItsHalfHeightLimitAtTheTimeDocsValidationReports)
@@ -84,13 +84,13 @@ TEST(HcsmNbdl, OnlyDiscC7T1PassesItsHalfHeightLimitAtTheTimeDocsValidationReport
         }
     }
     ASSERT_EQ(first.size(), 1u);
-    EXPECT_NEAR(first["disc C7-T1"], 0.1625, 1e-9);
-    EXPECT_NEAR(least["disc C7-T1"], -0.601, 0.001);
-    EXPECT_NEAR(least["disc C6-C7"], -0.432, 0.001);
-    EXPECT_NEAR(least["disc C5-C6"], -0.426, 0.001);
-    EXPECT_NEAR(least["disc C4-C5"], -0.401, 0.001);
-    EXPECT_NEAR(least["disc C3-C4"], -0.330, 0.001);
-    EXPECT_NEAR(least["disc C2-C3"], -0.305, 0.001);
+    EXPECT_NEAR(first["disc C7-T1"], 0.1645, 1e-9);
+    EXPECT_NEAR(least["disc C7-T1"], -0.570, 0.001);
+    EXPECT_NEAR(least["disc C6-C7"], -0.408, 0.001);
+    EXPECT_NEAR(least["disc C5-C6"], -0.427, 0.001);
+    EXPECT_NEAR(least["disc C4-C5"], -0.403, 0.001);
+    EXPECT_NEAR(least["disc C3-C4"], -0.334, 0.001);
+    EXPECT_NEAR(least["disc C2-C3"], -0.313, 0.001);
 }
 
 // The lower facets are soft when drained (the segment calibration, docs/models.md#facets) and meet the
@@ -108,7 +108,7 @@ TEST(HcsmNbdl, RelaxingFacetsSettleCreptAndMeetTheirInstantaneousModulusInTheRun
         sim.system().realize(s0, SimTK::Stage::Velocity);
         const auto st = facets.status(s0, c34);
         EXPECT_NEAR(facets.consolidation(s0, c34), 1 - st.volume / facets.params(c34).V0, 1e-9);
-        EXPECT_NEAR(facets.consolidation(s0, c34), 0.165, 0.001);  // settled at 83.5 % of V0
+        EXPECT_NEAR(facets.consolidation(s0, c34), 0.164, 0.001);  // settled at 83.6 % of V0
         EXPECT_FALSE(facets.isDrained(s0));
     }
     ASSERT_TRUE(sim.run().completed);
@@ -131,9 +131,9 @@ TEST(HcsmNbdl, RelaxingFacetsSettleCreptAndMeetTheirInstantaneousModulusInTheRun
     }
     // Which side is worst is decided by the lateral mode of the rebound (docs/validation.md), which
     // round-off seeds: the level is asserted, not the side.
-    EXPECT_EQ(worst.rfind("facet C3-C4 ", 0), 0u) << worst;
-    EXPECT_NEAR(least, 0.6821, 0.0005);  // 82 % of its settled volume
-    EXPECT_NEAR(tLeast, 0.2545, 1e-9);
+    EXPECT_EQ(worst.rfind("facet C4-C5 ", 0), 0u) << worst;
+    EXPECT_NEAR(least, 0.6660, 0.0005);
+    EXPECT_NEAR(tLeast, 0.2635, 1e-9);
 }
 
 // The C1-C2 pair's distraction law holds C1 on C2 (docs/validation.md, "C1 on C2"): the lateral
