@@ -162,3 +162,49 @@ TEST(HcsmModel, MusclePathsAreMirrorImagesOfEachOther)
     }
     EXPECT_EQ(pairs, 36);
 }
+
+// Each lower joint's facets lie in the plane of the lower vertebra's superior facet as PMC2219934 Table 2
+// measured it (docs/models.md#geometry): the plane's angle beta to the transverse plane and, seen from
+// above, the angle alpha of its transverse line to the sagittal plane, the means of right and left. The
+// facet's normal is computed here from the three nodes of its lower plate, in the joint's own axes:
+// t along the disc (its two endplate nodes), e the model's x made normal to t.
+TEST(HcsmModel, FacetPlanesHaveTheMeasuredOrientationOfEachLevel)
+{
+    using SimTK::Vec3;
+    hsm::Simulation sim(hsm::loadScenarioString(t1Fixed("hcsm.xml"), "t1.xml"));  // the initial, upright pose
+    const hsm::BuiltModel& model = sim.model();
+    const SimTK::State& s = sim.state();
+    sim.system().realize(s, SimTK::Stage::Position);
+    const auto at = [&](const std::string& node) {
+        const hsm::ModelNode n = model.node(node);
+        return n.body.findStationLocationInGround(s, n.p_BS);
+    };
+    struct Row {
+        const char *upper, *lower;
+        double beta, alpha;  // deg, Table 2: (right + left) / 2; T1 takes C7's
+    };
+    const Row rows[] = {{"C2", "C3", (49.5 + 51.7) / 2, (69.8 + 70.9) / 2}, {"C3", "C4", (44.5 + 45.3) / 2, (77.2 + 79.8) / 2},
+                        {"C4", "C5", (40.5 + 39.8) / 2, (91.8 + 90.7) / 2}, {"C5", "C6", (42.3 + 43.2) / 2, (92.3 + 93.5) / 2},
+                        {"C6", "C7", (44.2 + 45.8) / 2, (94.5 + 94.3) / 2}, {"C7", "T1", (44.2 + 45.8) / 2, (94.5 + 94.3) / 2}};
+    const double deg = 180 / SimTK::Pi;
+    for (const Row& r : rows) {
+        const std::string U = r.upper, L = r.lower;
+        std::string u = U, l = L;
+        u[0] = 'c', l[0] = (L == "T1" ? 't' : 'c');
+        const Vec3 t = (at(U + "/disc_" + l) - at(L + "/disc_" + u)).normalize();  // up the spine
+        const Vec3 e = (Vec3(1, 0, 0) - SimTK::dot(Vec3(1, 0, 0), t) * t).normalize();  // forward
+        const Vec3 right = SimTK::cross(e, t);  // model y (right) made normal to t and e
+        ASSERT_GT(SimTK::dot(right, Vec3(0, 1, 0)), 0.99) << L;
+        for (const auto& [tag, side] : {std::pair<std::string, double>{"r", 1.0}, {"l", -1.0}}) {
+            const std::string f = L + "/facet_" + u + "_" + tag;
+            const Vec3 p1 = at(f + "1"), p2 = at(f + "2"), p3 = at(f + "3");
+            Vec3 n = SimTK::cross(p2 - p1, p3 - p1).normalize();
+            if (SimTK::dot(n, t) < 0) n = -n;  // the lower vertebra's superior facet faces up
+            const double beta = std::acos(SimTK::dot(n, t)) * deg;
+            // Horizontal part: back (-e), turned towards the midline (-side * right) by 90 deg - alpha.
+            const double gamma = std::atan2(-side * SimTK::dot(n, right), -SimTK::dot(n, e)) * deg;
+            EXPECT_NEAR(beta, r.beta, 0.02) << f;
+            EXPECT_NEAR(gamma, 90 - r.alpha, 0.02) << f;
+        }
+    }
+}
