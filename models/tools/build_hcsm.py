@@ -77,10 +77,9 @@ GEOM = {
     "lf_half_span": 0.005,
     "isl_offset": 0.010,   # ISL line behind the LF line
     "isl_half_span": 0.006,
-    # Panjabi et al. 1993, Spine 18:1298: lower cervical facets inclined about 45 deg to the
-    # transverse plane, facing up and back; centres lateral to the canal (about 20-22 mm from the
-    # midline) and behind the posterior wall of the body (about 7 mm); area about 0.5-0.6 cm^2.
-    "facet_angle_deg": 45.0,   # used only where FACET_ORIENTATION has no row
+    # Panjabi et al. 1993, Spine 18:1298: lower cervical facet centres lateral to the canal (about
+    # 20-22 mm from the midline) and behind the posterior wall of the body (about 7 mm); area about
+    # 0.5-0.6 cm^2. Their orientation is FACET_ORIENTATION's.
     "facet_lateral": 0.021,
     "facet_behind_wall": 0.007,
     "facet_radius": 0.0065,   # circumradius of the equilateral triangle: area 0.55 cm^2
@@ -297,7 +296,7 @@ def build(lig, upper_lig, calib, slack):
             b = M.node(upper, "%s_%s" % (kind.lower(), L), add(J, mul(ap, e), mul(half, t)))
             p, s = ligament_params(kind, level)
             spring("%s %s" % (kind, level), a, b, p, s + "; " + geo, group=(kind, level))
-        beta, alpha = (math.radians(a) for a in FACET_ORIENTATION.get(lower, (g["facet_angle_deg"], 90.0)))
+        beta, alpha = (math.radians(a) for a in FACET_ORIENTATION[lower])
         gamma = math.pi / 2 - alpha  # > 0: the facet's normal turned from straight back towards the midline
         for side, tag in ((1, "r"), (-1, "l")):
             back = add(mul(-math.cos(gamma), e), mul(-side * math.sin(gamma), y))  # horizontal, back (and medial)

@@ -271,29 +271,22 @@ TEST(FacetLaw, BadParametersAreRejected)
     auto p = law(40, 0.01, 0);
     p.name = "Flat";
     p.lowerBody = p.upperBody = GroundIndex;
-    try {
-        hsm::HydrodynamicFacetSet set(forces, matter, {p});
-        FAIL() << "V0 = 0 accepted";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_EQ(std::string(e.what()), "facet 'Flat': the reference volume V0 must be positive");
-    }
+    const auto expectRejected = [&](const hsm::HydrodynamicFacetParams& q, const std::string& message) {
+        try {
+            hsm::HydrodynamicFacetSet set(forces, matter, {q});
+            ADD_FAILURE() << "accepted; expected: " << message;
+        } catch (const std::invalid_argument& e) {
+            EXPECT_EQ(std::string(e.what()), message);
+        }
+    };
+    expectRejected(p, "facet 'Flat': the reference volume V0 must be positive");
     p.V0 = 1;
     p.instantaneousModulus = 30;  // below B = 40
     p.relaxationTime = 1;
-    try {
-        hsm::HydrodynamicFacetSet set(forces, matter, {p});
-        FAIL() << "B_i < B accepted";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_EQ(std::string(e.what()), "facet 'Flat': the instantaneous modulus must not be below the bulk modulus");
-    }
+    expectRejected(p, "facet 'Flat': the instantaneous modulus must not be below the bulk modulus");
     p.instantaneousModulus = 400;
     p.relaxationTime = 0;
-    try {
-        hsm::HydrodynamicFacetSet set(forces, matter, {p});
-        FAIL() << "tau = 0 accepted";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_EQ(std::string(e.what()), "facet 'Flat': a relaxing facet needs a positive relaxation time");
-    }
+    expectRejected(p, "facet 'Flat': a relaxing facet needs a positive relaxation time");
 }
 
 // ---------------------------------------------------------------------------------------------
