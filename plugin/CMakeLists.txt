@@ -22,12 +22,14 @@ add_library(hsm
   src/output/LoadCell.cpp
   src/output/Recorder.cpp
   src/output/CsvWriter.cpp
+  src/output/ResultsRowWriter.cpp
   src/output/SceneRecorder.cpp
   src/output/RunDescription.cpp
   src/output/Base64.cpp
   src/output/SeriesDecimation.cpp
   src/output/HtmlReport.cpp
   src/sim/Simulation.cpp
+  src/sim/MersonStepper.cpp
   src/sim/LimitMonitor.cpp
   src/sim/Log.cpp
   src/sim/StateFile.cpp

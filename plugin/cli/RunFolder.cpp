@@ -7,7 +7,6 @@
 
 #include <hsm/hsm.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -235,23 +234,19 @@ RunOutcome runFolder(const std::string& simFile, std::string outDir, const RunOp
     std::ofstream out(partial);
     hsm::writeResultsHeader(out, sim.recorder());
     hsm::cli::Progress progress(opt.progress);
-    auto lastFlush = std::chrono::steady_clock::now();
     const double start = sc.simulation.start, span = sc.simulation.end - sc.simulation.start;
+    // Formatted and written on a second thread, flushed a few times a second (a system call per
+    // row was ~10 % of a 0.3 s HCSM run): a run that crashes still leaves nearly all of its rows.
+    hsm::ResultsRowWriter rows(out, hsm::channelQuantities(sim.recorder()), units);
     const hsm::RunResult res = sim.run([&](const hsm::Recorder& rec) {
-        hsm::writeResultsRow(out, rec, rec.numRows() - 1, units);
-        // Flushed a few times a second, not at every row (a system call per row was ~10 % of a
-        // 0.3 s HCSM run): a run that crashes still leaves nearly all of its rows.
-        const auto now = std::chrono::steady_clock::now();
-        if (now - lastFlush > std::chrono::milliseconds(200)) {
-            out.flush();
-            lastFlush = now;
-        }
+        rows.push(rec.times().back(), rec.row(rec.numRows() - 1));
         for (const hsm::LimitRecord* r : limits->update(rec)) {  // spec 7.2: report, and go on
             log.warning(hsm::LimitMonitor::describe(*r, rec));
             ++crossings;
         }
         progress.update(rec.times().back() - start, span);
     });
+    rows.finish();
     progress.finish();
     out.close();
     if (!out) {

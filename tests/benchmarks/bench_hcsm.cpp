@@ -82,7 +82,9 @@ const hsm::Scenario& scenario()
 /// controls, so both layouts start from the same settled state.
 std::unique_ptr<hsm::Simulation> settledSimulation(hsm::Scenario sc, bool weldMobilizer)
 {
-    const hsm::BuildOptions mine{weldMobilizer}, other{!weldMobilizer};
+    hsm::BuildOptions mine, other;
+    mine.weldsAsMobilizers = weldMobilizer;
+    other.weldsAsMobilizers = !weldMobilizer;
     try {
         return std::make_unique<hsm::Simulation>(sc, mine);
     } catch (const std::runtime_error&) {

@@ -125,7 +125,10 @@ TEST(CliReport, FailedRunsReportIsMarkedPartial)
     const Json data = reportData(d / "out" / "report.html");
     EXPECT_EQ(data.at("status").at("completed"), false);
     EXPECT_EQ(data.at("status").at("end_time"), 0.4);
-    EXPECT_EQ(data.at("status").at("failure").get<std::string>().rfind("unstable between t = 0.4 s and t = 0.5 s: body 'A' diverged", 0), 0u);
+    // The tether goes taut at t = 0.49 s; no step past it meets the accuracy (test_failed_run.cpp).
+    const std::string failure = data.at("status").at("failure").get<std::string>();
+    EXPECT_EQ(failure.rfind("integration failed at t = 0.489999999 s: ", 0), 0u) << failure;
+    EXPECT_NE(failure.find("body 'A' diverged"), std::string::npos) << failure;
     EXPECT_EQ(data.at("series").at("rows"), 5);  // the rows up to 0.4 s, from results.partial.csv
     EXPECT_EQ(data.at("scene").at("time").at("dtype"), "f64");
 }

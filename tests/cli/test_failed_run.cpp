@@ -14,8 +14,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// B drifts away from A at 1 m/s on a slack tether (L0 = 0.5 m). When the tether goes taut just
-// before t = 0.5 s, its cubic stiffness of 1e300 N/m^3 throws the bodies to infinity.
+// B drifts away from A at 1 m/s on a slack tether (L0 = 0.5 m). When the tether goes taut at
+// t = 0.49 s, its cubic stiffness of 1e300 N/m^3 throws the bodies to infinity in any step.
 const char* kDiverging = R"(<hsm version="1">
   <model><body name="A" mass="1e-6" inertia="1e-12 1e-12 1e-12"/>
     <body name="B" mass="1e-6" inertia="1e-12 1e-12 1e-12" position="0 0 0.01" velocity="0 0 1"/>
@@ -23,8 +23,8 @@ const char* kDiverging = R"(<hsm version="1">
   <simulation end="1" print_interval="0.1" accuracy="1e-3" min_step="1e-9"><gravity g="0"/></simulation>
 </hsm>)";
 
-// B approaches A at 100 m/s with a stiff cubic spring between them: the force overflows in the
-// first trial step; the integrator retries with smaller steps down to min_step, then gives up.
+// B approaches A at 100 m/s with a stiff cubic spring between them: no step, down to min_step,
+// meets the accuracy, and the integrator gives up at the start.
 const char* kOverflowing = R"(<hsm version="1">
   <model><body name="A" mass="1e-6" inertia="1e-12 1e-12 1e-12"/>
     <body name="B" mass="1e-6" inertia="1e-12 1e-12 1e-12" position="0 0 0.01" velocity="0 0 100"/>
@@ -37,7 +37,14 @@ TEST(FailedRun, DivergenceIsReportedWithTimeAndBodyAndRowsAreKept)
     hsm::Simulation sim(hsm::loadScenarioString(kDiverging));
     const hsm::RunResult res = sim.run();
     EXPECT_FALSE(res.completed);
-    EXPECT_EQ(res.failure.rfind("unstable between t = 0.4 s and t = 0.5 s: body 'A' diverged (", 0), 0u) << res.failure;
+    // The last accepted step ends where the tether goes taut; the rejected trial past it is described.
+    EXPECT_EQ(res.failure.rfind("integration failed at t = 0.489999999 s: the error test failed: the error estimate is "
+                                "not finite at the minimum step size (1e-09 s), largest in the velocity of body 'A'; "
+                                "in the last trial step (to t = 0.49 s) body 'A' diverged (",
+                                0),
+              0u)
+        << res.failure;
+    EXPECT_NE(res.failure.find("; the largest spring force is in spring 'Tether' ("), std::string::npos) << res.failure;
     // The rows before the failure are kept, and they are right: B drifts at 1 m/s.
     ASSERT_EQ(sim.recorder().numRows(), 5);
     EXPECT_DOUBLE_EQ(res.endTime, 0.4);
@@ -45,13 +52,17 @@ TEST(FailedRun, DivergenceIsReportedWithTimeAndBodyAndRowsAreKept)
     for (int r = 0; r < 5; ++r) EXPECT_NEAR(sim.recorder().row(r)[z], 0.01 + 0.1 * r, 1e-12);
 }
 
-TEST(FailedRun, NonFiniteSpringForceNamesTheSpring)
+TEST(FailedRun, ASpringTooStiffForTheMinimumStepIsNamed)
 {
     hsm::Simulation sim(hsm::loadScenarioString(kOverflowing));
     const hsm::RunResult res = sim.run();
     EXPECT_FALSE(res.completed);
-    EXPECT_EQ(res.failure.rfind("integration failed at t = 2e-07 s: spring 'S': the tension is not finite at t = 2e-07 s", 0), 0u)
+    EXPECT_EQ(res.failure.rfind("integration failed at t = 0 s: the error test failed: error ", 0), 0u) << res.failure;
+    EXPECT_NE(res.failure.find(" times the accuracy at the minimum step size (1e-07 s), largest in the velocity of body 'A'; "
+                               "in the last trial step (to t = 1e-07 s) body 'A' diverged ("),
+              std::string::npos)
         << res.failure;
+    EXPECT_NE(res.failure.find("; the largest spring force is in spring 'S' ("), std::string::npos) << res.failure;
     EXPECT_NE(res.failure.find(".\nHints: a model that goes unstable makes the steps shrink until they fail"), std::string::npos)
         << res.failure;
     EXPECT_NE(res.failure.find("integrator=\"cpodes-bdf\""), std::string::npos) << res.failure;
@@ -110,10 +121,11 @@ TEST(FailedRun, CliExitsNonZeroAndMarksTheResultsPartial)
     std::stringstream err, log;
     err << std::ifstream(dir / "stderr.txt").rdbuf();
     log << std::ifstream(dir / "out" / "log.txt").rdbuf();
-    EXPECT_NE(err.str().find("hsm: error: the simulation failed: unstable between t = 0.4 s and t = 0.5 s: body 'A' diverged"),
-              std::string::npos)
+    EXPECT_NE(err.str().find("hsm: error: the simulation failed: integration failed at t = 0.489999999 s: "), std::string::npos)
         << err.str();
-    EXPECT_NE(log.str().find("Error: The simulation failed: unstable between t = 0.4 s"), std::string::npos) << log.str();
+    EXPECT_NE(err.str().find("body 'A' diverged"), std::string::npos) << err.str();
+    EXPECT_NE(log.str().find("Error: The simulation failed: integration failed at t = 0.489999999 s"), std::string::npos)
+        << log.str();
     EXPECT_NE(log.str().find("The 5 rows up to t = 0.4 s are in results.partial.csv (partial)."), std::string::npos);
     fs::remove_all(dir);
 }

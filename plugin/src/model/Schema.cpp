@@ -349,8 +349,11 @@ std::vector<ElementDef> makeSchema()
           {"print_interval", K::Real, "s", REQ, nullptr, R::Positive, "", "Interval between output rows."},
           {"accuracy", K::Real, "", OPT, "1e-4", R::Positive, "", "Relative error tolerance of the integrator."},
           {"integrator", K::Choice, "", OPT, "rk-merson", R::Any,
-           "rk-merson|rk-feldberg|rk3|cpodes-bdf|verlet|semi-explicit-euler2",
-           "Integration method; cpodes-bdf is the variable-order BDF method closest to HSM-PC's DASSL."},
+           "rk-merson|rk-merson-simbody|rk-feldberg|rk3|cpodes-bdf|verlet|semi-explicit-euler2",
+           "Integration method. rk-merson is Simbody's Runge-Kutta-Merson method run by hsm's own stepper (the "
+           "same steps, less overhead; Simbody's integrator when the system has events), rk-merson-simbody "
+           "Simbody's RungeKuttaMersonIntegrator itself; cpodes-bdf is the variable-order BDF method closest "
+           "to HSM-PC's DASSL."},
           {"max_step", K::Real, "s", OPT, nullptr, R::Positive, "", "Largest step the integrator may take."},
           {"min_step", K::Real, "s", OPT, "1e-12", R::Positive, "",
            "Smallest step the integrator may take: a run that would need smaller steps to meet `accuracy` "

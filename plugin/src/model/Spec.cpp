@@ -16,6 +16,7 @@ const char* toString(IntegratorKind i)
 {
     switch (i) {
     case IntegratorKind::RungeKuttaMerson: return "rk-merson";
+    case IntegratorKind::RungeKuttaMersonSimbody: return "rk-merson-simbody";
     case IntegratorKind::RungeKuttaFeldberg: return "rk-feldberg";
     case IntegratorKind::RungeKutta3: return "rk3";
     case IntegratorKind::CPodesBDF: return "cpodes-bdf";

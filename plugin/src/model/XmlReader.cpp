@@ -37,7 +37,8 @@ SpringType springType(const std::string& t)
 IntegratorKind integrator(const std::string& t)
 {
     static const std::map<std::string, IntegratorKind> m = {
-        {"rk-merson", IntegratorKind::RungeKuttaMerson}, {"rk-feldberg", IntegratorKind::RungeKuttaFeldberg},
+        {"rk-merson", IntegratorKind::RungeKuttaMerson}, {"rk-merson-simbody", IntegratorKind::RungeKuttaMersonSimbody},
+        {"rk-feldberg", IntegratorKind::RungeKuttaFeldberg},
         {"rk3", IntegratorKind::RungeKutta3},           {"cpodes-bdf", IntegratorKind::CPodesBDF},
         {"verlet", IntegratorKind::Verlet},             {"semi-explicit-euler2", IntegratorKind::SemiExplicitEuler2}};
     auto it = m.find(t);

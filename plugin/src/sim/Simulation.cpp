@@ -2,6 +2,7 @@
 
 #include "hsm/output/NumberFormat.h"
 #include "hsm/sim/LimitMonitor.h"
+#include "hsm/sim/MersonStepper.h"
 #include "hsm/sim/StaticEquilibrium.h"
 
 #include <chrono>
@@ -70,33 +71,96 @@ Simulation::Simulation(const Scenario& scenario, const BuildOptions& build)
 
 Simulation::~Simulation() = default;
 
-std::unique_ptr<Integrator> Simulation::makeIntegrator()
-{
-    std::unique_ptr<Integrator> in;
-    switch (spec_.integrator) {
-    case hsm::IntegratorKind::RungeKuttaMerson: in = std::make_unique<RungeKuttaMersonIntegrator>(system_); break;
-    case hsm::IntegratorKind::RungeKuttaFeldberg: in = std::make_unique<RungeKuttaFeldbergIntegrator>(system_); break;
-    case hsm::IntegratorKind::RungeKutta3: in = std::make_unique<RungeKutta3Integrator>(system_); break;
-    case hsm::IntegratorKind::CPodesBDF:
-        in = std::make_unique<CPodesIntegrator>(system_, CPodes::BDF, CPodes::Newton);
-        break;
-    case hsm::IntegratorKind::Verlet: in = std::make_unique<VerletIntegrator>(system_); break;
-    case hsm::IntegratorKind::SemiExplicitEuler2: in = std::make_unique<SemiExplicitEuler2Integrator>(system_); break;
+namespace {
+
+/// The integrator, driven to a stop or one internal step at a time.
+class Stepper {
+public:
+    virtual ~Stepper() = default;
+    virtual void initialize(const State& s) = 0;
+    /// Advances towards t (with oneStep, by one internal step only); true when at t.
+    virtual bool advance(double t, bool oneStep) = 0;
+    virtual const State& state() const = 0;
+    virtual int steps() const = 0;
+    virtual int realizations() const = 0;
+};
+
+class OwnMerson final : public Stepper {
+public:
+    OwnMerson(const System& sys, const MersonStepperOptions& o) : m_(sys, o) {}
+    void initialize(const State& s) override { m_.initialize(s); }
+    bool advance(double t, bool oneStep) override
+    {
+        if (oneStep) return m_.step(t);
+        m_.stepTo(t);
+        return true;
     }
-    in->setAccuracy(spec_.accuracy);
-    if (spec_.max_step) in->setMaximumStepSize(*spec_.max_step);
-    if (spec_.min_step) in->setMinimumStepSize(*spec_.min_step);
+    const State& state() const override { return m_.state(); }
+    int steps() const override { return m_.numStepsTaken(); }
+    int realizations() const override { return m_.numRealizations(); }
+
+private:
+    MersonStepper m_;
+};
+
+class SimbodyIntegrator final : public Stepper {
+public:
+    SimbodyIntegrator(const System& sys, std::unique_ptr<Integrator> in, bool everyStep)
+        : in_(std::move(in)), ts_(sys, *in_)
+    {
+        if (everyStep) {
+            in_->setReturnEveryInternalStep(true);  // read at initialize()
+            ts_.setReportAllSignificantStates(true);
+        }
+    }
+    void initialize(const State& s) override { ts_.initialize(s); }
+    bool advance(double t, bool) override { return ts_.stepTo(t) == Integrator::ReachedReportTime; }
+    const State& state() const override { return ts_.getState(); }
+    int steps() const override { return in_->getNumStepsTaken(); }
+    int realizations() const override { return in_->getNumRealizations(); }
+
+private:
+    std::unique_ptr<Integrator> in_;
+    TimeStepper ts_;
+};
+
+/// The scenario's integrator. rk-merson is hsm's MersonStepper (Simbody's method with flat
+/// arrays) unless the system has events, which only Simbody's integrators handle.
+std::unique_ptr<Stepper> makeStepper(const SimulationSpec& spec, const MultibodySystem& sys, const State& s,
+                                     bool everyStep)
+{
+    if (spec.integrator == IntegratorKind::RungeKuttaMerson && MersonStepper::supports(sys, s)) {
+        MersonStepperOptions o;
+        o.accuracy = spec.accuracy;
+        if (spec.max_step) o.maxStep = *spec.max_step;
+        if (spec.min_step) o.minStep = *spec.min_step;
+        return std::make_unique<OwnMerson>(sys, o);
+    }
+    std::unique_ptr<Integrator> in;
+    switch (spec.integrator) {
+    case IntegratorKind::RungeKuttaMerson:
+    case IntegratorKind::RungeKuttaMersonSimbody: in = std::make_unique<RungeKuttaMersonIntegrator>(sys); break;
+    case IntegratorKind::RungeKuttaFeldberg: in = std::make_unique<RungeKuttaFeldbergIntegrator>(sys); break;
+    case IntegratorKind::RungeKutta3: in = std::make_unique<RungeKutta3Integrator>(sys); break;
+    case IntegratorKind::CPodesBDF: in = std::make_unique<CPodesIntegrator>(sys, CPodes::BDF, CPodes::Newton); break;
+    case IntegratorKind::Verlet: in = std::make_unique<VerletIntegrator>(sys); break;
+    case IntegratorKind::SemiExplicitEuler2: in = std::make_unique<SemiExplicitEuler2Integrator>(sys); break;
+    }
+    in->setAccuracy(spec.accuracy);
+    if (spec.max_step) in->setMaximumStepSize(*spec.max_step);
+    if (spec.min_step) in->setMinimumStepSize(*spec.min_step);
     // Step exactly to each print time rather than interpolating: the rows are
     // then integrator solutions at the stated accuracy. (TimeStepper::stepTo(t) also
     // hands t to the integrator as an event time, which it never steps past, so this
     // matters only to a caller that drives the integrator itself.) Interpolating would not
     // be cheaper for the HCSM: each interpolated row still needs its own realisation to
     // Acceleration for the recorder, which costs more than the steps that exact stops add
-    // (docs/performance.md, "The print interval and the steps").
+    // (docs/performance.md, "The print interval and the steps"). MersonStepper always stops exactly.
     in->setAllowInterpolation(false);
-    if (stepObserver_ || wallTimeLimit_ > 0) in->setReturnEveryInternalStep(true);  // read at initialize()
-    return in;
+    return std::make_unique<SimbodyIntegrator>(sys, std::move(in), everyStep);
 }
+
+}  // namespace
 
 double Simulation::totalEnergy(const State& s) const
 {
@@ -199,6 +263,36 @@ std::string Simulation::largestSpringForce(const State& s) const
     char buf[80];
     std::snprintf(buf, sizeof buf, "%.3g N", worstT);
     return "; the largest spring force is in spring '" + springs.params(worst).name + "' (" + buf + ")";
+}
+
+std::string Simulation::describeStepFailure(const MersonStepper::Failure& f) const
+{
+    std::string text = "integration failed at t = " + formatSeconds(f.time) + ": " + f.cause;
+    if (f.worstKind == 'q' || f.worstKind == 'u') {
+        for (int i = 0; i < model_.numBodies(); ++i) {
+            const MobilizedBody& mb = model_.body(i);
+            const int first = f.worstKind == 'q' ? mb.getFirstQIndex(state_) : mb.getFirstUIndex(state_);
+            const int n = f.worstKind == 'q' ? mb.getNumQ(state_) : mb.getNumU(state_);
+            if (f.worstIndex >= first && f.worstIndex < first + n) {
+                text += std::string(", largest in the ") + (f.worstKind == 'q' ? "position" : "velocity") + " of body '" +
+                        model_.bodyName(i) + "'";
+                break;
+            }
+        }
+    } else if (f.worstKind == 'z') {
+        text += ", largest in element state variable z[" + std::to_string(f.worstIndex) + "] (a muscle's or a facet's)";
+    }
+    if (f.trial) {
+        try {  // what the rejected trial state looked like: often the cause, named
+            std::string seen = findDivergence(*f.trial);
+            if (seen.empty()) seen = findImplausibleElement(*f.trial);
+            if (!seen.empty()) text += "; in the last trial step (to t = " + formatSeconds(f.trial->getTime()) + ") " + seen;
+            system_.realize(*f.trial, Stage::Velocity);
+            text += largestSpringForce(*f.trial);
+        } catch (const std::exception&) {
+        }
+    }
+    return text;
 }
 
 std::string Simulation::fingerprint() const
@@ -318,17 +412,16 @@ void Simulation::settleStatically(SettleResult& res)
 void Simulation::settleDynamically(SettleResult& res)
 {
     const SettleSpec& o = spec_.settle;
-    auto integ = makeIntegrator();
-    TimeStepper ts(system_, *integ);
-    ts.initialize(state_);
+    const auto ts = makeStepper(spec_, system_, state_, false);
+    ts->initialize(state_);
     const double dt = o.hold / 10;
     const double tEnd = spec_.start + o.max_time;
     double quietSince = std::numeric_limits<double>::quiet_NaN();
     try {
         for (long k = 1; !res.settled; ++k) {
             const double t = std::min(spec_.start + k * dt, tEnd);
-            ts.stepTo(t);
-            const State& st = ts.getState();
+            ts->advance(t, false);
+            const State& st = ts->state();
             const std::string diverged = findDivergence(st);
             if (!diverged.empty()) {
                 res.message = "unstable while settling, at t = " + formatSeconds(t) + ": " + diverged + largestSpringForce(st);
@@ -352,12 +445,13 @@ void Simulation::settleDynamically(SettleResult& res)
             }
         }
     } catch (const std::exception& e) {
-        res.message = "while settling: " + describeIntegratorFailure(e.what(), ts.getState().getTime());
+        const auto* f = dynamic_cast<const MersonStepper::Failure*>(&e);
+        res.message = "while settling: " + (f ? describeStepFailure(*f) : describeIntegratorFailure(e.what(), ts->state().getTime()));
     }
-    state_ = ts.getState();
+    state_ = ts->state();
     res.settleTime = state_.getTime() - spec_.start;
-    res.steps = integ->getNumStepsTaken();
-    res.realizations = integ->getNumRealizations();
+    res.steps = ts->steps();
+    res.realizations = ts->realizations();
 }
 
 SavedState Simulation::savedState(const std::string& method, double settleSeconds) const
@@ -408,14 +502,12 @@ RunResult Simulation::run(const std::function<void(const Recorder&)>& onRow)
     ran_ = true;
     const auto t0 = std::chrono::steady_clock::now();
     RunResult res;
-    auto integ = makeIntegrator();
-    TimeStepper ts(system_, *integ);
-    const bool everyStep = stepObserver_ || wallTimeLimit_ > 0;
-    if (everyStep) ts.setReportAllSignificantStates(true);  // return after every internal step
-    ts.initialize(state_);
-    recorder_->record(system_, ts.getState());
-    res.endTime = ts.getState().getTime();
-    if (rowObserver_) rowObserver_(ts.getState());
+    const bool everyStep = stepObserver_ || wallTimeLimit_ > 0;  // return after every internal step
+    const auto ts = makeStepper(spec_, system_, state_, everyStep);
+    ts->initialize(state_);
+    recorder_->record(system_, ts->state());
+    res.endTime = ts->state().getTime();
+    if (rowObserver_) rowObserver_(ts->state());
     if (onRow) onRow(*recorder_);
 
     const double span = spec_.end - spec_.start;
@@ -428,22 +520,22 @@ RunResult Simulation::run(const std::function<void(const Recorder&)>& onRow)
                 // look at the clock between steps.
                 bool timedOut = false;
                 for (;;) {
-                    const Integrator::SuccessfulStepStatus status = ts.stepTo(tk);
-                    if (stepObserver_) stepObserver_(ts.getState());
+                    const bool reached = ts->advance(tk, true);
+                    if (stepObserver_) stepObserver_(ts->state());
                     if (wallTimeLimit_ > 0 &&
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > wallTimeLimit_) {
                         res.failure = "wall-time limit " + formatNumber(wallTimeLimit_) + " s exceeded at t = " +
-                                      formatSeconds(ts.getState().getTime());
+                                      formatSeconds(ts->state().getTime());
                         timedOut = true;
                         break;
                     }
-                    if (status == Integrator::ReachedReportTime) break;
+                    if (reached) break;
                 }
                 if (timedOut) break;
             } else {
-                ts.stepTo(tk);
+                ts->advance(tk, false);
             }
-            const State& s = ts.getState();
+            const State& s = ts->state();
             std::string diverged = findDivergence(s);
             if (diverged.empty()) diverged = findImplausibleElement(s);
             if (!diverged.empty()) {
@@ -460,19 +552,20 @@ RunResult Simulation::run(const std::function<void(const Recorder&)>& onRow)
     } catch (const std::exception& e) {
         std::string largest;
         try {  // the last state the integrator kept; it may be beyond repair
-            system_.realize(ts.getState(), Stage::Velocity);
-            largest = largestSpringForce(ts.getState());
+            system_.realize(ts->state(), Stage::Velocity);
+            largest = largestSpringForce(ts->state());
         } catch (const std::exception&) {
         }
-        res.failure = describeIntegratorFailure(e.what(), res.endTime) + largest +
+        const auto* f = dynamic_cast<const MersonStepper::Failure*>(&e);
+        res.failure = (f ? describeStepFailure(*f) : describeIntegratorFailure(e.what(), res.endTime) + largest) +
                       ".\nHints: a model that goes unstable makes the steps shrink until they fail — look at the element "
                       "named, and at the rows just before; a pulse shorter than the steps needs `max_step` below its "
                       "duration; `accuracy` is the error tolerance (a smaller number is stricter and slower, a larger one "
                       "may let a stiff model drift); for stiff models try integrator=\"cpodes-bdf\"";
     }
-    state_ = ts.getState();
-    res.steps = integ->getNumStepsTaken();
-    res.realizations = integ->getNumRealizations();
+    state_ = ts->state();
+    res.steps = ts->steps();
+    res.realizations = ts->realizations();
     res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;
 }

@@ -266,7 +266,7 @@ struct ModelSpec {
     SourceLoc loc;
 };
 
-enum class IntegratorKind { RungeKuttaMerson, RungeKuttaFeldberg, RungeKutta3, CPodesBDF, Verlet, SemiExplicitEuler2 };
+enum class IntegratorKind { RungeKuttaMerson, RungeKuttaMersonSimbody, RungeKuttaFeldberg, RungeKutta3, CPodesBDF, Verlet, SemiExplicitEuler2 };
 enum class OutputUnits { SI, English };
 enum class ElementKind { Body, Spring, Disc, Facet, Plane, Muscle, LoadCell, Frame };
 

@@ -7,6 +7,7 @@
 #include "hsm/model/Builder.h"
 #include "hsm/model/Spec.h"
 #include "hsm/output/Recorder.h"
+#include "hsm/sim/MersonStepper.h"
 #include "hsm/sim/StateFile.h"
 
 #include <SimTKsimbody.h>
@@ -97,10 +98,12 @@ public:
     double totalEnergy(const SimTK::State& s) const;
 
 private:
-    std::unique_ptr<SimTK::Integrator> makeIntegrator();
     /// Which body left the physically possible (non-finite, or absurdly far or fast), or "".
     std::string findDivergence(const SimTK::State& s) const;
     std::string largestSpringForce(const SimTK::State& s) const;
+    /// A MersonStepper failure in words: time, cause, the body (or state) whose error was largest,
+    /// and what the last rejected trial state shows (a diverged body, the largest spring force).
+    std::string describeStepFailure(const MersonStepper::Failure& f) const;
     /// Which element is past what a human body can do (a spring stretched tenfold, ...), or "".
     std::string findImplausibleElement(const SimTK::State& s) const;
     /// Zeroes every free velocity and makes the prescribed ones and the constraints consistent.

@@ -1,0 +1,129 @@
+#pragma once
+/// @file MersonStepper: the Runge–Kutta–Merson integrator of Simbody's RungeKuttaMersonIntegrator,
+/// error estimate, error norm and step-size control included, with its stage arithmetic done in
+/// place on flat arrays.
+///
+/// Why it exists: on the HCSM, Simbody 3.7's RungeKuttaMersonIntegrator spends about a fifth of a
+/// run on its own vector arithmetic (each stage expression such as y0 + (h/3)·f0 builds heap
+/// temporaries through SimTK's out-of-line, checked element access) and on its error norm. This
+/// class takes the same steps for 18 % less CPU (docs/performance.md, "An own Merson stepper").
+/// `integrator="rk-merson-simbody"` selects Simbody's own, e.g. to compare.
+///
+/// Theory (docs/theory.md §15). y = (q, u, z), ẏ = f(t, y) from a realisation to Acceleration.
+/// One step of size h from (t0, y0), f0 = f(t0, y0) (Hairer, Nørsett & Wanner, Solving ODEs I,
+/// 2nd ed., Table 4.1, p. 167):
+///
+///     f1 = f(t0 + h/3, y0 + h/3 f0)
+///     f2 = f(t0 + h/3, y0 + h/6 (f0 + f1))
+///     f3 = f(t0 + h/2, y0 + h/8 (f0 + 3 f2))
+///     ŷ  = y0 + h/2 (f0 − 3 f2 + 4 f3),    f4 = f(t0 + h, ŷ)
+///     y1 = y0 + h/6 (f0 + 4 f3 + f4)                      (4th order, propagated)
+///     e  = |y1 − ŷ| / 5                                    (the embedded 3rd-order solution's error)
+///
+/// y1 is then made consistent: prescribed q and u set, q projected onto the position constraints
+/// (quaternions normalised) and u onto the velocity constraints, each to the constraint tolerance
+/// 0.1·accuracy, with the constraint-normal part of e removed (System::projectQ/projectU).
+/// The error norm is Simbody's: the largest of three RMS norms, ‖N W_u N⁺ e_q‖, ‖s_u ⊙ e_u‖ and
+/// ‖s_z ⊙ e_z‖, where W_u are the state's u weights and s_i = 1 / max(|y_i(t0)|, 1/w_i) for u and z
+/// (a relative error for large values, an absolute one in unit-weighted units for small).
+///
+/// Step-size control (as Simbody's, so that the two take the same steps): after an attempt with
+/// error E at accuracy a, h' = 0.9 h (a/E)^(1/4) (0.1 h for a non-finite E, 5 h for E = 0);
+/// h' is not taken if it would grow h by less than 1.2 times, or grow it after a step shortened
+/// to reach a stop; a step whose E ≤ a keeps at least h, one whose E > a shrinks it by at least
+/// 0.9; h' stays within [0.1 h, 5 h] and [min step, max step]. The attempt is accepted when E ≤ a.
+/// A step ends exactly at the stop time when the stop is less than 0.95 h away (a shortened
+/// step) or within 1.001 h; otherwise it is h long. The first step tries 0.1 × the system's
+/// default time scale (0.01 s for Simbody's default 0.1 s), or max step if smaller.
+///
+/// Failures: an exception in a trial step (a force element refusing its state) counts as an
+/// attempt with E = ∞. Where Simbody accepts an attempt at the minimum step size whatever its
+/// error, this class throws a Failure, "Integrator step failed at time T apparently because: …"
+/// (T the start of the step; the element's message, or the error test's result with the
+/// component whose error was largest) — a step that misses the accuracy is not kept silently.
+/// It throws the same when h can no longer advance the time. The state stays at the last
+/// accepted step.
+///
+/// Scope: no event handling. supports() is false for a system with event triggers, time-advanced
+/// events or scheduled events or reports; hsm::Simulation then uses Simbody's integrator.
+#include <SimTKsimbody.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hsm {
+
+struct MersonStepperOptions {
+    double accuracy = 1e-4;  ///< relative error tolerance
+    double maxStep = 0;      ///< s; 0: none
+    double minStep = 0;      ///< s; 0: none
+};
+
+class MersonStepper {
+public:
+    /// Why a step could not be taken. what() is "Integrator step failed at time T apparently
+    /// because: <cause>", as Simbody words its Integrator::StepFailed.
+    struct Failure : std::runtime_error {
+        Failure(double time, std::string cause, char worstKind, int worstIndex, std::shared_ptr<const SimTK::State> trial);
+        double time;            ///< s, the start of the step that failed (the state is back there)
+        std::string cause;      ///< an element's message, or the error test's result
+        char worstKind;         ///< 'q', 'u' or 'z': where the error test's largest term was; 0 if none
+        int worstIndex;         ///< index in q, u or z
+        /// The last trial state at the minimum step size (time and y set, not necessarily realised), or null.
+        std::shared_ptr<const SimTK::State> trial;
+    };
+
+    MersonStepper(const SimTK::System& system, const MersonStepperOptions& options);
+
+    /// Whether this class can integrate `system` from `state` (no events of any kind).
+    static bool supports(const SimTK::System& system, const SimTK::State& state);
+
+    /// Starts from a copy of `initial`: prescribes and projects it (to the constraint
+    /// tolerance) and realises it to Acceleration.
+    void initialize(const SimTK::State& initial);
+    /// Takes one accepted step towards tStop, never past it; true when the state is at tStop.
+    /// Throws std::runtime_error as described in the file comment.
+    bool step(double tStop);
+    /// Steps until the state's time is exactly tStop.
+    void stepTo(double tStop);
+
+    /// The state reached, realised to Velocity at least (Acceleration after initialize()).
+    const SimTK::State& state() const { return state_; }
+    int numStepsTaken() const { return stepsTaken_; }
+    int numStepsAttempted() const { return stepsAttempted_; }
+    int numErrorTestFailures() const { return errorTestFailures_; }
+    /// Realisations to Acceleration this stepper asked for (those a caller made, e.g. a
+    /// recorder at a stop, are reused and not counted), as Integrator::getNumRealizations.
+    int numRealizations() const { return realizations_; }
+    /// Step size the next attempt will try, s.
+    double predictedNextStepSize() const { return h_; }
+
+private:
+    void prescribeAndRealizeVelocity(SimTK::State& s) const;
+    /// Sets time and y, realises to Acceleration and copies ydot to `f`.
+    void evaluate(double t, const std::vector<double>& y, std::vector<double>& f);
+    /// Projects the state (time t1, y1 set) onto the constraints and removes the constraint-
+    /// normal part of the error estimate; false if the projection failed.
+    bool project();
+    /// Simbody's weighted RMS error norm of err_ (see the file comment); worst_ names its largest term.
+    double errorNorm();
+    double nextStepSize(double err, bool limited) const;
+    /// Puts the state back at the start of the step (t0, y0_).
+    void restore(double t0);
+    [[noreturn]] void fail(double t, const std::string& why, bool withWorst, std::shared_ptr<const SimTK::State> trial) const;
+
+    const SimTK::System& system_;
+    MersonStepperOptions options_;
+    double consTol_;
+    SimTK::State state_;
+    double h_ = 0;
+    int stepsTaken_ = 0, stepsAttempted_ = 0, errorTestFailures_ = 0, realizations_ = 0;
+    std::vector<double> y0_, f0_, f1_, f2_, f3_, f4_, yhat_, y1_, ytmp_, err_, uScale_, zScale_, uTmp_, zTmp_;
+    SimTK::Vector qErr_, uErr_, dqu_, dqw_;
+    char worstKind_ = 0;
+    int worstIndex_ = -1;
+};
+
+}  // namespace hsm

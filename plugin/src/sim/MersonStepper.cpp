@@ -1,0 +1,272 @@
+#include "hsm/sim/MersonStepper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+using namespace SimTK;
+
+namespace hsm {
+namespace {
+
+// The step-size controller's constants (see the header's Theory).
+constexpr double kSafety = 0.9, kMinShrink = 0.1, kMaxGrow = 5;
+constexpr double kShrinkAtLeast = 0.9, kGrowAtLeast = 1.2;
+constexpr double kShortenedStop = 0.95, kReachStop = 1.001;
+
+double rms(const double* v, int n)
+{
+    double a = 0;
+    for (int i = 0; i < n; ++i) a += v[i] * v[i];
+    return n > 0 ? std::sqrt(a / n) : 0;
+}
+
+// 1 / max(|v|, 1/w): a relative measure for large values, an absolute one (in units of 1/w) for small.
+void errorScale(const Vector& v, const Vector& w, std::vector<double>& out)
+{
+    out.resize(v.size());
+    for (int i = 0; i < v.size(); ++i) out[i] = 1 / std::max(std::abs(v[i]), 1 / w[i]);
+}
+
+}  // namespace
+
+MersonStepper::Failure::Failure(double time, std::string cause, char worstKind, int worstIndex,
+                                std::shared_ptr<const State> trial)
+    : std::runtime_error([&] {
+          char when[40];
+          std::snprintf(when, sizeof when, "%.17g", time);
+          return std::string("Integrator step failed at time ") + when + " apparently because: " + cause;
+      }()),
+      time(time), cause(std::move(cause)), worstKind(worstKind), worstIndex(worstIndex), trial(std::move(trial))
+{
+}
+
+MersonStepper::MersonStepper(const System& system, const MersonStepperOptions& options)
+    : system_(system), options_(options), consTol_(0.1 * options.accuracy)
+{
+    if (!(options.accuracy > 0)) throw std::invalid_argument("MersonStepper: the accuracy must be positive");
+}
+
+bool MersonStepper::supports(const System& system, const State& state)
+{
+    system.realize(state, Stage::Time);  // what the scheduled-event queries need
+    if (state.getNEventTriggers() > 0 || system.hasTimeAdvancedEvents()) return false;
+    double t = Infinity;
+    Array_<EventId> ids;
+    system.calcTimeOfNextScheduledEvent(state, t, ids, true);
+    if (t < Infinity) return false;
+    system.calcTimeOfNextScheduledReport(state, t, ids, true);
+    return !(t < Infinity);
+}
+
+void MersonStepper::prescribeAndRealizeVelocity(State& s) const
+{
+    system_.realize(s, Stage::Time);
+    system_.prescribeQ(s);
+    system_.realize(s, Stage::Position);
+    system_.prescribeU(s);
+    system_.realize(s, Stage::Velocity);
+}
+
+void MersonStepper::initialize(const State& initial)
+{
+    state_ = initial;
+    system_.realize(state_, Stage::Instance);
+    system_.project(state_, consTol_);
+    system_.realize(state_, Stage::Acceleration);
+    ++realizations_;
+    const int n = state_.getNY();
+    for (auto* v : {&y0_, &f0_, &f1_, &f2_, &f3_, &f4_, &yhat_, &y1_, &ytmp_, &err_}) v->assign(n, 0.0);
+    qErr_.resize(state_.getNQ());
+    uErr_.resize(state_.getNU());
+    dqu_.resize(state_.getNU());
+    dqw_.resize(state_.getNQ());
+    h_ = 0.1 * system_.getDefaultTimeScale();
+    if (options_.maxStep > 0) h_ = std::min(h_, options_.maxStep);
+    if (options_.minStep > 0) h_ = std::max(h_, options_.minStep);
+}
+
+void MersonStepper::evaluate(double t, const std::vector<double>& y, std::vector<double>& f)
+{
+    state_.updTime() = t;
+    std::copy(y.begin(), y.end(), &state_.updY()[0]);
+    prescribeAndRealizeVelocity(state_);
+    system_.realize(state_, Stage::Acceleration);
+    ++realizations_;
+    const Vector& ydot = state_.getYDot();
+    std::copy(&ydot[0], &ydot[0] + ydot.size(), f.begin());
+}
+
+bool MersonStepper::project()
+{
+    const int nq = state_.getNQ(), nu = state_.getNU();
+    ProjectOptions opt(consTol_);
+    opt.setOption(ProjectOptions::LocalOnly);
+    opt.setOption(ProjectOptions::DontThrow);
+    ProjectResults res;
+    system_.realize(state_, Stage::Time);
+    system_.prescribeQ(state_);
+    system_.realize(state_, Stage::Position);
+    std::copy(err_.begin(), err_.begin() + nq, &qErr_[0]);
+    system_.projectQ(state_, qErr_, opt, res);
+    if (res.getExitStatus() != ProjectResults::Succeeded) return false;
+    std::copy(&qErr_[0], &qErr_[0] + nq, err_.begin());
+    system_.prescribeU(state_);
+    system_.realize(state_, Stage::Velocity);
+    std::copy(err_.begin() + nq, err_.begin() + nq + nu, &uErr_[0]);
+    res.clear();
+    system_.projectU(state_, uErr_, opt, res);
+    if (res.getExitStatus() != ProjectResults::Succeeded) return false;
+    std::copy(&uErr_[0], &uErr_[0] + nu, err_.begin() + nq);
+    return true;
+}
+
+double MersonStepper::errorNorm()
+{
+    const int nq = state_.getNQ(), nu = state_.getNU(), nz = state_.getNZ();
+    // q through u space, where the weights are: |N W_u N+ e_q|.
+    std::copy(err_.begin(), err_.begin() + nq, &qErr_[0]);
+    system_.multiplyByNPInv(state_, qErr_, dqu_);
+    const Vector& wu = state_.getUWeights();
+    for (int i = 0; i < nu; ++i) dqu_[i] *= wu[i];
+    system_.multiplyByN(state_, dqu_, dqw_);
+    uTmp_.resize(nu);
+    zTmp_.resize(nz);
+    for (int i = 0; i < nu; ++i) uTmp_[i] = err_[nq + i] * uScale_[i];
+    for (int i = 0; i < nz; ++i) zTmp_[i] = err_[nq + nu + i] * zScale_[i];
+    const double eq = rms(&dqw_[0], nq), eu = rms(uTmp_.data(), nu), ez = rms(zTmp_.data(), nz);
+    const auto largest = [](const double* v, int n) {
+        int w = 0;
+        for (int i = 1; i < n; ++i)
+            if (!(std::abs(v[i]) <= std::abs(v[w]))) w = i;  // a NaN counts as the largest
+        return w;
+    };
+    if (!(eq < eu || eq < ez)) worstKind_ = 'q', worstIndex_ = largest(&dqw_[0], nq);
+    else if (!(eu < ez)) worstKind_ = 'u', worstIndex_ = largest(uTmp_.data(), nu);
+    else worstKind_ = 'z', worstIndex_ = largest(zTmp_.data(), nz);
+    return std::max({eq, eu, ez});
+}
+
+double MersonStepper::nextStepSize(double err, bool limited) const
+{
+    const double a = options_.accuracy;
+    double h = !std::isfinite(err) ? kMinShrink * h_ : err == 0 ? kMaxGrow * h_ : kSafety * h_ * std::pow(a / err, 0.25);
+    if (h > h_ && (limited || h < kGrowAtLeast * h_)) h = h_;
+    if (h < h_) h = err <= a ? h_ : std::min(h, kShrinkAtLeast * h_);
+    h = std::clamp(h, kMinShrink * h_, kMaxGrow * h_);
+    if (options_.minStep > 0) h = std::max(h, options_.minStep);
+    if (options_.maxStep > 0) h = std::min(h, options_.maxStep);
+    return h;
+}
+
+void MersonStepper::restore(double t0)
+{
+    state_.updTime() = t0;
+    std::copy(y0_.begin(), y0_.end(), &state_.updY()[0]);
+    try {
+        prescribeAndRealizeVelocity(state_);
+    } catch (const std::exception&) {
+        // it was realised before this step; the caller gets the step's failure, not this one
+    }
+}
+
+void MersonStepper::fail(double t, const std::string& why, bool withWorst, std::shared_ptr<const State> trial) const
+{
+    throw Failure(t, why, withWorst ? worstKind_ : 0, withWorst ? worstIndex_ : -1, std::move(trial));
+}
+
+bool MersonStepper::step(double tStop)
+{
+    const double t0 = state_.getTime();
+    if (!(tStop > t0)) return true;
+    const int n = state_.getNY();
+    if (state_.getSystemStage() < Stage::Acceleration) {
+        system_.realize(state_, Stage::Acceleration);  // a caller (the recorder) usually did this
+        ++realizations_;
+    }
+    state_.autoUpdateDiscreteVariables();
+    std::copy(&state_.getY()[0], &state_.getY()[0] + n, y0_.begin());
+    std::copy(&state_.getYDot()[0], &state_.getYDot()[0] + n, f0_.begin());
+    errorScale(state_.getU(), state_.getUWeights(), uScale_);
+    errorScale(state_.getZ(), state_.getZWeights(), zScale_);
+    std::string lastFailure;  // what the last failed attempt found
+    bool lastFailedErrorTest = false;
+    char buf[160];
+    for (;;) {
+        bool limited = false;
+        double t1;
+        if (tStop < t0 + kShortenedStop * h_) {
+            limited = true;
+            t1 = tStop;
+        } else if (tStop > t0 + kReachStop * h_) {
+            t1 = t0 + h_;
+        } else {
+            t1 = tStop;
+        }
+        if (!(t1 > t0)) {
+            restore(t0);
+            std::snprintf(buf, sizeof buf, "the step size fell to %.3g s, too small to advance the time", h_);
+            fail(t0, buf + (lastFailure.empty() ? std::string() : " (last failure: " + lastFailure + ")"), false, nullptr);
+        }
+        const double h = t1 - t0;
+        ++stepsAttempted_;
+        double err;
+        try {
+            for (int i = 0; i < n; ++i) ytmp_[i] = y0_[i] + h / 3 * f0_[i];
+            evaluate(t0 + h / 3, ytmp_, f1_);
+            for (int i = 0; i < n; ++i) ytmp_[i] = y0_[i] + h / 6 * (f0_[i] + f1_[i]);
+            evaluate(t0 + h / 3, ytmp_, f2_);
+            for (int i = 0; i < n; ++i) ytmp_[i] = y0_[i] + h / 8 * (f0_[i] + 3 * f2_[i]);
+            evaluate(t0 + h / 2, ytmp_, f3_);
+            for (int i = 0; i < n; ++i) yhat_[i] = y0_[i] + h / 2 * (f0_[i] - 3 * f2_[i] + 4 * f3_[i]);
+            evaluate(t1, yhat_, f4_);
+            for (int i = 0; i < n; ++i) {
+                y1_[i] = y0_[i] + h / 6 * (f0_[i] + 4 * f3_[i] + f4_[i]);
+                err_[i] = std::abs(y1_[i] - yhat_[i]) / 5;
+            }
+            state_.updTime() = t1;
+            std::copy(y1_.begin(), y1_.end(), &state_.updY()[0]);
+            if (project()) {
+                err = errorNorm();
+                if (std::isfinite(err)) {
+                    std::snprintf(buf, sizeof buf, "the error test failed: error %.3g times the accuracy", err / options_.accuracy);
+                    lastFailure = buf;
+                } else {
+                    lastFailure = "the error test failed: the error estimate is not finite";
+                }
+                lastFailedErrorTest = true;
+            } else {
+                err = Infinity;
+                lastFailure = "the constraints could not be met";
+                lastFailedErrorTest = false;
+            }
+        } catch (const std::exception& e) {
+            err = Infinity;
+            lastFailure = e.what();
+            lastFailedErrorTest = false;
+        }
+        if (err <= options_.accuracy) {
+            h_ = nextStepSize(err, limited);
+            ++stepsTaken_;
+            return t1 == tStop;
+        }
+        ++errorTestFailures_;
+        if (options_.minStep > 0 && h_ <= options_.minStep) {
+            auto trial = std::make_shared<const State>(state_);
+            restore(t0);
+            std::snprintf(buf, sizeof buf, " at the minimum step size (%.3g s)", options_.minStep);
+            fail(t0, lastFailure + buf, lastFailedErrorTest, std::move(trial));
+        }
+        h_ = nextStepSize(err, limited);
+    }
+}
+
+void MersonStepper::stepTo(double tStop)
+{
+    while (!step(tStop)) {
+    }
+}
+
+}  // namespace hsm

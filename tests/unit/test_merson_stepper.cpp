@@ -1,0 +1,241 @@
+// MersonStepper: Simbody's Runge-Kutta-Merson method on flat arrays. It must give closed-form
+// answers, keep quaternions and constraints, stop exactly, fail with the element's message, and
+// take the steps Simbody's RungeKuttaMersonIntegrator takes.
+
+#include <hsm/hsm.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+using namespace SimTK;
+
+namespace {
+
+// A 2 kg block on a slider and a 800 N/m spring: x(t) = x0 cos(w t), w = 20 rad/s.
+struct Oscillator {
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter{system};
+    GeneralForceSubsystem forces{system};
+    MobilizedBody::Slider block{matter.Ground(), Transform(), Body::Rigid(MassProperties(2, Vec3(0), UnitInertia(1))),
+                                Transform()};
+    Force::MobilityLinearSpring spring{forces, block, MobilizerQIndex(0), 800, 0};
+    State state;
+    Oscillator()
+    {
+        state = system.realizeTopology();
+        block.setQ(state, 0.1);
+    }
+};
+
+// A force element that refuses states past a time, as a collapsed facet does.
+class RefusesAfter : public Force::Custom::Implementation {
+public:
+    explicit RefusesAfter(double t) : t_(t) {}
+    void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector&) const override
+    {
+        if (s.getTime() > t_) throw std::runtime_error("element 'Wall': refuses t = " + std::to_string(s.getTime()));
+    }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+
+private:
+    double t_;
+};
+
+hsm::MersonStepperOptions accuracy(double a)
+{
+    hsm::MersonStepperOptions o;
+    o.accuracy = a;
+    return o;
+}
+
+}  // namespace
+
+TEST(MersonStepper, HarmonicOscillatorFollowsTheClosedForm)
+{
+    // Over 3.2 periods, against x0 cos(w t), and against Simbody's RungeKuttaMersonIntegrator at
+    // the same accuracy: the same method, so about the same error; 100 times tighter, less.
+    const auto worstError = [](double acc, bool simbody) {
+        Oscillator o;
+        hsm::MersonStepper m(o.system, accuracy(acc));
+        RungeKuttaMersonIntegrator in(o.system);
+        in.setAccuracy(acc);
+        TimeStepper ts(o.system, in);
+        if (simbody) ts.initialize(o.state);
+        else m.initialize(o.state);
+        double worst = 0;
+        for (int k = 1; k <= 100; ++k) {
+            const double t = 0.01 * k;
+            if (simbody) ts.stepTo(t);
+            else m.stepTo(t);
+            const State& s = simbody ? ts.getState() : m.state();
+            EXPECT_EQ(s.getTime(), t);  // exact stops, not interpolation
+            worst = std::max(worst, std::abs(o.block.getQ(s) - 0.1 * std::cos(20 * t)));
+        }
+        return worst;
+    };
+    const double own = worstError(1e-7, false), simbody = worstError(1e-7, true), tight = worstError(1e-9, false);
+    std::printf("worst |x - x0 cos(wt)|: %.3g m (ours, 1e-7), %.3g m (Simbody, 1e-7), %.3g m (ours, 1e-9)\n", own, simbody, tight);
+    EXPECT_LT(own, 1e-5);  // 1e-4 of the amplitude
+    EXPECT_NEAR(own, simbody, 0.01 * simbody);
+    EXPECT_LT(tight, own / 10);
+}
+
+TEST(MersonStepper, ErrorScalesWithTheFourthPowerOfTheStep)
+{
+    // Fixed steps (min = max): the 4th-order method's global error falls 16-fold when h halves.
+    const auto errorAt = [](double h) {
+        Oscillator o;
+        hsm::MersonStepperOptions opt = accuracy(1e3);  // never rejects
+        opt.maxStep = opt.minStep = h;
+        hsm::MersonStepper m(o.system, opt);
+        m.initialize(o.state);
+        m.stepTo(0.5);
+        return std::abs(o.block.getQ(m.state()) - 0.1 * std::cos(20 * 0.5));
+    };
+    const double ratio = errorAt(0.01) / errorAt(0.005);
+    EXPECT_NEAR(ratio, 16, 1.5);
+}
+
+TEST(MersonStepper, FreeBodyKeepsItsQuaternionAndItsAngularMomentum)
+{
+    // A torque-free asymmetric body spinning about a tilted axis: |quaternion| stays 1 (projectQ),
+    // and the angular momentum in Ground is conserved to the accuracy.
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    MobilizedBody::Free body(matter.Ground(), Transform(), Body::Rigid(MassProperties(1, Vec3(0), Inertia(1, 2, 3))),
+                             Transform());
+    State s = system.realizeTopology();
+    body.setUToFitAngularVelocity(s, Vec3(3, 0.2, 1));
+    system.realize(s, Stage::Velocity);
+    const Vec3 L0 = matter.calcSystemCentralMomentum(s)[0];
+    hsm::MersonStepper m(system, accuracy(1e-8));
+    m.initialize(s);
+    m.stepTo(5);
+    system.realize(m.state(), Stage::Velocity);
+    const Vec4 q = Vec4::getAs(&m.state().getQ()[0]);
+    EXPECT_NEAR(q.norm(), 1, 1e-9);  // projected whenever it is off by more than the constraint tolerance, 1e-9
+    EXPECT_LT((matter.calcSystemCentralMomentum(m.state())[0] - L0).norm(), 1e-6 * L0.norm());
+}
+
+TEST(MersonStepper, ConstraintIsHeldWhileThePendulumSwings)
+{
+    // A point of a free body held on a Ground point (Constraint::Ball): a spherical pendulum,
+    // 1 m long. The constraint error stays within the tolerance (0.1 x accuracy); energy is kept.
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    GeneralForceSubsystem forces(system);
+    Force::UniformGravity gravity(forces, matter, Vec3(0, -9.80665, 0));
+    MobilizedBody::Free bob(matter.Ground(), Transform(), Body::Rigid(MassProperties(1, Vec3(0), UnitInertia(0.01))),
+                            Transform());
+    Constraint::Ball pin(matter.Ground(), Vec3(0), bob, Vec3(0, 1, 0));
+    State s = system.realizeTopology();
+    bob.setQToFitTranslation(s, Vec3(0, -1, 0));
+    bob.setUToFitLinearVelocity(s, Vec3(2, 0, 1));
+    bob.setUToFitAngularVelocity(s, Vec3(-1, 0, 2));  // v of the pin point (0,1,0) in the body = v + w x r = 0
+    system.realize(s, Stage::Dynamics);
+    const double E0 = system.calcEnergy(s);
+    hsm::MersonStepper m(system, accuracy(1e-7));
+    m.initialize(s);
+    double worstPos = 0;
+    for (int k = 1; k <= 40; ++k) {
+        m.stepTo(0.05 * k);
+        system.realize(m.state(), Stage::Position);
+        worstPos = std::max(worstPos, m.state().getQErr().normRMS());
+    }
+    EXPECT_LT(worstPos, 1e-8);
+    system.realize(m.state(), Stage::Dynamics);
+    EXPECT_NEAR(system.calcEnergy(m.state()), E0, 1e-5 * std::abs(E0) + 1e-6);
+}
+
+TEST(MersonStepper, MaximumStepIsNeverExceeded)
+{
+    Oscillator o;
+    hsm::MersonStepperOptions opt = accuracy(1e-3);
+    opt.maxStep = 0.004;
+    hsm::MersonStepper m(o.system, opt);
+    m.initialize(o.state);
+    double t = 0, longest = 0;
+    while (!m.step(0.1)) {
+        longest = std::max(longest, m.state().getTime() - t);
+        t = m.state().getTime();
+    }
+    longest = std::max(longest, m.state().getTime() - t);
+    EXPECT_EQ(m.state().getTime(), 0.1);
+    EXPECT_LE(longest, 0.004 * (1 + 1e-12));
+    EXPECT_GE(m.numStepsTaken(), 25);
+}
+
+TEST(MersonStepper, AnElementThatRefusesItsStateStopsTheRunWithItsMessage)
+{
+    Oscillator o;
+    Force::Custom wall(o.forces, new RefusesAfter(0.0301));
+    o.state = o.system.realizeTopology();
+    o.block.setQ(o.state, 0.1);
+    hsm::MersonStepperOptions opt = accuracy(1e-6);
+    opt.minStep = 1e-9;
+    hsm::MersonStepper m(o.system, opt);
+    m.initialize(o.state);
+    try {
+        m.stepTo(0.1);
+        FAIL() << "no failure";
+    } catch (const hsm::MersonStepper::Failure& f) {
+        EXPECT_EQ(std::string(f.what()).rfind("Integrator step failed at time ", 0), 0u) << f.what();
+        EXPECT_NE(f.cause.find("element 'Wall': refuses t = 0.0301"), std::string::npos) << f.cause;
+        EXPECT_NE(f.cause.find(" at the minimum step size (1e-09 s)"), std::string::npos) << f.cause;
+        EXPECT_EQ(f.worstKind, 0);  // an exception, not the error test
+        // The state is back at the last accepted step, within a minimum step of the wall.
+        EXPECT_EQ(m.state().getTime(), f.time);
+        EXPECT_LE(f.time, 0.0301);
+        EXPECT_GT(f.time, 0.0301 - 2e-9);
+    }
+}
+
+TEST(MersonStepper, RefusesSystemsWithEvents)
+{
+    Oscillator plain;
+    plain.system.realize(plain.state, Stage::Instance);
+    EXPECT_TRUE(hsm::MersonStepper::supports(plain.system, plain.state));
+    Oscillator reported;
+    class Print : public PeriodicEventReporter {
+    public:
+        Print() : PeriodicEventReporter(0.01) {}
+        void handleEvent(const State&) const override {}
+    };
+    reported.system.addEventReporter(new Print);
+    reported.state = reported.system.realizeTopology();
+    EXPECT_FALSE(hsm::MersonStepper::supports(reported.system, reported.state));
+}
+
+TEST(MersonStepper, TakesTheStepsOfSimbodysIntegratorOnTheHcsm)
+{
+    // The NBDL run, rows every 0.5 ms to 0.1 s: the same method, error norm and controller as
+    // Simbody's RungeKuttaMersonIntegrator, so the same steps and the same rows to round-off.
+    hsm::Scenario sc = hsm::loadScenario(std::string(HSM_SOURCE_DIR) + "/examples/scenarios/nbdl-frontal-15g.xml");
+    sc.simulation.end = 0.1;
+    const auto run = [&](hsm::IntegratorKind kind) {
+        sc.simulation.integrator = kind;
+        auto sim = std::make_unique<hsm::Simulation>(sc);
+        const hsm::RunResult r = sim->run();
+        EXPECT_TRUE(r.completed) << r.failure;
+        return std::make_pair(std::move(sim), r);
+    };
+    const auto [own, ownRun] = run(hsm::IntegratorKind::RungeKuttaMerson);
+    const auto [simbody, simbodyRun] = run(hsm::IntegratorKind::RungeKuttaMersonSimbody);
+    EXPECT_EQ(ownRun.steps, simbodyRun.steps);
+    EXPECT_NEAR(ownRun.realizations, simbodyRun.realizations, 2);
+    const hsm::Recorder& a = own->recorder();
+    const hsm::Recorder& b = simbody->recorder();
+    ASSERT_EQ(a.numRows(), b.numRows());
+    for (const char* name : {"Head.orientation.pitch", "Head.acceleration.x", "upper_neck.Fz"}) {
+        const int c = a.indexOf(name);
+        double peak = 0, diff = 0;
+        for (int r = 0; r < a.numRows(); ++r) {
+            peak = std::max(peak, std::abs(b.row(r)[c]));
+            diff = std::max(diff, std::abs(a.row(r)[c] - b.row(r)[c]));
+        }
+        EXPECT_LT(diff, 1e-9 * peak) << name << ": peak " << peak;
+    }
+}
