@@ -118,6 +118,7 @@ CsvTable recordedTable(const std::string& resultsFile, const Recorder& rec)
     t.columns.push_back(rec.times());
     for (const auto& c : rec.channels()) t.names.push_back(c.name);
     t.columns.resize(t.names.size());
+    for (size_t i = 1; i < t.columns.size(); ++i) t.columns[i].reserve(rec.numRows());  // no regrowth: 5 MB for the HCSM
     for (int r = 0; r < rec.numRows(); ++r) {
         const auto& row = rec.row(r);
         for (size_t i = 0; i < row.size(); ++i) t.columns[i + 1].push_back(row[i]);
