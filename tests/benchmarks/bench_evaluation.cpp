@@ -357,7 +357,7 @@ void BM_Simulation(benchmark::State& st)
     }
     const double meanWall = wall / static_cast<double>(st.iterations());
     st.counters["wall_s"] = meanWall;
-    st.counters["realtime_factor"] = simulated / meanWall;
+    st.counters["realtime_factor"] = meanWall / simulated;  // wall / simulated, as bench_hcsm: < 1 is faster than real time
     st.counters["steps"] = last.steps;
     st.counters["evaluations"] = last.realizations;
     st.counters["us_per_eval"] = 1e6 * meanWall / last.realizations;

@@ -22,7 +22,8 @@
 ///                                  the integrator's own statistics: error-test failures
 ///                                  (rejected steps), smallest and largest step. Arguments:
 ///                                  accuracy_e5 (10: 1e-4, the default; 100: 1e-3), max_step_us
-///                                  (0: none), kind (0 RK Merson, 1 RK Feldberg, 2 RK3, 3 CPodes BDF),
+///                                  (0: none), kind (0 Simbody's RK Merson, 1 RK Feldberg, 2 RK3, 3 CPodes BDF,
+///                                  4 hsm::MersonStepper, the default rk-merson; no interpolation),
 ///                                  report_us (stop exactly every so often, as the print interval
 ///                                  does; 0: only at the end), z_weights (0: a diagnostic only,
 ///                                  the muscles' z's left out of the error norm), interpolate
@@ -271,13 +272,35 @@ void BM_HcsmIntegrator(benchmark::State& st)
             mu.setHoldStimulus(s, i, mu.getHoldStimulus(settled, i));
             mu.setControlLength(s, i, mu.getControlLength(settled, i));
         }
+        if (!zInErrorNorm) s.updZWeights() = 0;
+        if (kind == 4) {  // hsm's own stepper: exact stops only
+            hsm::MersonStepperOptions o;
+            o.accuracy = accuracy;
+            o.maxStep = maxStep;
+            hsm::MersonStepper m(sim.system(), o);
+            m.initialize(s);
+            hMin = 1e30, hMax = 0;
+            st.ResumeTiming();
+            for (long k = 1; m.state().getTime() < sc.simulation.end * (1 - 1e-12);) {
+                const double target = every > 0 ? std::min(sc.simulation.start + k * every, sc.simulation.end) : sc.simulation.end;
+                const double t0 = m.state().getTime();
+                if (m.step(target)) ++k;
+                hMin = std::min(hMin, m.state().getTime() - t0);
+                hMax = std::max(hMax, m.state().getTime() - t0);
+            }
+            st.PauseTiming();
+            steps = m.numStepsTaken();
+            evals = m.numRealizations();
+            failures = m.numErrorTestFailures();
+            st.ResumeTiming();
+            continue;
+        }
         std::unique_ptr<Integrator> in;
         if (kind == 0) in = std::make_unique<RungeKuttaMersonIntegrator>(sim.system());
         if (kind == 1) in = std::make_unique<RungeKuttaFeldbergIntegrator>(sim.system());
         if (kind == 2) in = std::make_unique<RungeKutta3Integrator>(sim.system());
         if (kind == 3) in = std::make_unique<CPodesIntegrator>(sim.system(), CPodes::BDF, CPodes::Newton);
         Integrator& integ = *in;
-        if (!zInErrorNorm) s.updZWeights() = 0;
         integ.setAccuracy(accuracy);
         if (maxStep > 0) integ.setMaximumStepSize(maxStep);
         integ.setAllowInterpolation(interpolate);
@@ -312,7 +335,7 @@ void BM_HcsmIntegrator(benchmark::State& st)
 }
 BENCHMARK(BM_HcsmIntegrator)
     ->ArgNames({"accuracy_e5", "max_step_us", "kind", "report_us", "z_weights", "interpolate"})
-    ->ArgsProduct({{10}, {0, 450}, {0}, {0, 500}, {1}, {0}})
+    ->ArgsProduct({{10}, {0, 450}, {0, 4}, {0, 500}, {1}, {0}})
     ->ArgsProduct({{10}, {0}, {0}, {250, 1000, 5000, 50000}, {1}, {0}})
     ->ArgsProduct({{10}, {0}, {0}, {250, 500, 5000}, {1}, {1}})
     ->Args({10, 0, 0, 0, 0, 0})
