@@ -1,7 +1,8 @@
 // statuses(): every element's status in one pass over the set's bodies. It must give what
 // status(state, i) gives for each i, bit for bit (the run's plausibility checks use it, the
 // recorder status()), and the lengths must be the distances between the elements' stations
-// that Simbody computes on its own.
+// that Simbody computes on its own. The sets keep the statuses in the state (a lazy cache
+// entry): what they return must be what a fresh computation gives, also after q or z change.
 
 #include <hsm/hsm.h>
 
@@ -37,6 +38,15 @@ MidRun& midRun()
     return m;
 }
 
+/// A copy of `s` with none of its cache entries from Position up: the sets compute afresh.
+State fresh(const State& s, const System& system, Stage stage)
+{
+    State f = s;
+    f.invalidateAllCacheAtOrAbove(Stage::Position);
+    system.realize(f, stage);
+    return f;
+}
+
 void expectSame(const Vec3& a, const Vec3& b, const std::string& what)
 {
     for (int k = 0; k < 3; ++k) EXPECT_EQ(a[k], b[k]) << what << "[" << k << "]";
@@ -51,8 +61,9 @@ TEST(SetStatuses, SpringsAreEachSpringsStatusAndTheStationDistance)
     springs.statuses(s, all);
     ASSERT_EQ(static_cast<int>(all.size()), springs.size());
     ASSERT_GT(springs.size(), 20);  // the HCSM's ligaments: not a vacuous comparison
+    const State f = fresh(s, sim.system(), Stage::Velocity);
     for (int i = 0; i < springs.size(); ++i) {
-        const hsm::CubicSpringStatus one = springs.status(s, i);
+        const hsm::CubicSpringStatus one = springs.status(f, i);
         const std::string who = springs.params(i).name;
         EXPECT_EQ(all[i].length, one.length) << who;
         EXPECT_EQ(all[i].lengtheningSpeed, one.lengtheningSpeed) << who;
@@ -73,8 +84,9 @@ TEST(SetStatuses, DiscsAreEachDiscsStatus)
     discs.statuses(s, all);
     ASSERT_EQ(static_cast<int>(all.size()), discs.size());
     ASSERT_GE(discs.size(), 8);
+    const State f = fresh(s, sim.system(), Stage::Velocity);
     for (int i = 0; i < discs.size(); ++i) {
-        const hsm::DiscBeamStatus one = discs.status(s, i);
+        const hsm::DiscBeamStatus one = discs.status(f, i);
         const std::string who = discs.params(i).name;
         expectSame(all[i].displacement, one.displacement, who + " displacement");
         expectSame(all[i].rotation, one.rotation, who + " rotation");
@@ -97,8 +109,9 @@ TEST(SetStatuses, MusclesAreEachMusclesStatusAndThePathLength)
     ASSERT_EQ(static_cast<int>(all.size()), muscles.size());
     ASSERT_GT(muscles.size(), 20);
     int active = 0;
+    const State f = fresh(s, sim.system(), Stage::Velocity);
     for (int i = 0; i < muscles.size(); ++i) {
-        const hsm::MuscleStatus one = muscles.status(s, i);
+        const hsm::MuscleStatus one = muscles.status(f, i);
         const std::string who = muscles.params(i).name;
         EXPECT_EQ(all[i].stimulus, one.stimulus) << who;
         EXPECT_EQ(all[i].stress, one.stress) << who;
@@ -124,6 +137,52 @@ TEST(SetStatuses, MusclesAreEachMusclesStatusAndThePathLength)
         EXPECT_NEAR(all[i].length, l, 1e-14) << who;
     }
     EXPECT_GT(active, 10);  // the comparison covers muscles under tension, not only slack ones
+}
+
+TEST(SetStatuses, StatusesKeptInTheStateFollowItsChanges)
+{
+    const hsm::Simulation& sim = midRun().sim;
+    const System& system = sim.system();
+    const hsm::BuiltModel& m = sim.model();
+    State s = sim.state();
+    system.realize(s, Stage::Acceleration);  // as the recorder has it: every set's entry usable
+    std::vector<hsm::CubicSpringStatus> springs0, springs1;
+    std::vector<hsm::DiscBeamStatus> discs0, discs1;
+    std::vector<hsm::MuscleStatus> muscles0, muscles1;
+    m.springs().statuses(s, springs0);
+    m.discs().statuses(s, discs0);
+    m.muscles().statuses(s, muscles0);
+
+    // z only (the muscles' stress states): the muscles' statuses follow, bit for bit a fresh computation.
+    for (int k = 0; k < s.getNZ(); ++k) s.updZ()[k] *= 1.5;
+    system.realize(s, Stage::Acceleration);
+    m.muscles().statuses(s, muscles1);
+    const State fz = fresh(s, system, Stage::Acceleration);
+    int changed = 0;
+    for (int i = 0; i < m.muscles().size(); ++i) {
+        const hsm::MuscleStatus one = m.muscles().status(fz, i);
+        EXPECT_EQ(muscles1[i].stress, one.stress) << m.muscles().params(i).name;
+        EXPECT_EQ(muscles1[i].force, one.force) << m.muscles().params(i).name;
+        EXPECT_EQ(m.muscles().status(s, i).stress, one.stress) << m.muscles().params(i).name;
+        if (muscles1[i].stress != muscles0[i].stress) ++changed;
+    }
+    EXPECT_GT(changed, 20);
+
+    // q (each free body moved along x by 0.05 mm times its index): springs and discs follow.
+    for (int k = 0; k < s.getNQ(); ++k) s.updQ()[k] += 5e-5 * (k / 7) * (k % 7 == 4);
+    system.realize(s, Stage::Acceleration);
+    m.springs().statuses(s, springs1);
+    m.discs().statuses(s, discs1);
+    const State fq = fresh(s, system, Stage::Acceleration);
+    int moved = 0;
+    for (int i = 0; i < m.springs().size(); ++i) {
+        EXPECT_EQ(springs1[i].length, m.springs().status(fq, i).length) << m.springs().params(i).name;
+        EXPECT_EQ(springs1[i].tension, m.springs().status(fq, i).tension) << m.springs().params(i).name;
+        if (springs1[i].length != springs0[i].length) ++moved;
+    }
+    EXPECT_GT(moved, 20);
+    for (int i = 0; i < m.discs().size(); ++i)
+        expectSame(discs1[i].force_D, m.discs().status(fq, i).force_D, m.discs().params(i).name + " force");
 }
 
 }  // namespace

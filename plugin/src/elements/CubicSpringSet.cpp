@@ -1,6 +1,7 @@
 #include "hsm/elements/CubicSpringSet.h"
 
 #include "BodyKinematics.h"
+#include "StatusCache.h"
 
 #include <cmath>
 #include <cstdio>
@@ -43,8 +44,8 @@ double springEnergy(const CubicSpringParams& p, double d)
 
 class CubicSpringSet::Impl : public Force::Custom::Implementation {
 public:
-    Impl(const SimbodyMatterSubsystem& matter, std::vector<CubicSpringParams> springs)
-        : springs_(std::move(springs)), kin_(matter)
+    Impl(SubsystemIndex ss, const SimbodyMatterSubsystem& matter, std::vector<CubicSpringParams> springs)
+        : ss_(ss), springs_(std::move(springs)), kin_(matter)
     {
         // Each distinct body gets a slot, so its kinematics are fetched once per evaluation.
         for (auto& s : springs_) {
@@ -54,6 +55,8 @@ public:
     }
 
     const std::vector<CubicSpringParams>& springs() const { return springs_; }
+
+    void realizeTopology(State& s) const override { cache_.allocate(s, ss_); }
 
     void calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const override
     {
@@ -83,6 +86,7 @@ public:
 
     CubicSpringStatus status(const State& state, int i) const
     {
+        if (const CubicSpringStatus* c = cache_.find(state, i)) return *c;
         const int slots[2] = {slotA_[i], slotB_[i]};
         kin_.fetch(state, slots, 2);
         return fetchedStatus(i);
@@ -90,10 +94,12 @@ public:
 
     void statuses(const State& state, std::vector<CubicSpringStatus>& out) const
     {
-        out.resize(springs_.size());
-        if (springs_.empty()) return;
-        kin_.fetch(state);
-        for (size_t i = 0; i < springs_.size(); ++i) out[i] = fetchedStatus(i);
+        cache_.read(state, out, [&](std::vector<CubicSpringStatus>& v) {
+            v.resize(springs_.size());
+            if (springs_.empty()) return;
+            kin_.fetch(state);
+            for (size_t i = 0; i < springs_.size(); ++i) v[i] = fetchedStatus(i);
+        });
     }
 
 private:
@@ -140,14 +146,16 @@ private:
         return g;
     }
 
+    SubsystemIndex ss_;
     std::vector<CubicSpringParams> springs_;
     std::vector<int> slotA_, slotB_;
     detail::BodyKinematics kin_;
+    detail::StatusCache<CubicSpringStatus> cache_{Stage::Velocity};  // length, speed, tension: q and u only
 };
 
 CubicSpringSet::CubicSpringSet(GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter,
                                std::vector<CubicSpringParams> springs)
-    : Force::Custom(forces, new Impl(matter, std::move(springs)))
+    : Force::Custom(forces, new Impl(forces.getMySubsystemIndex(), matter, std::move(springs)))
 {
 }
 

@@ -1,6 +1,7 @@
 #include "hsm/elements/DiscBeamSet.h"
 
 #include "BodyKinematics.h"
+#include "StatusCache.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -119,8 +120,8 @@ Vec6 discElasticForces(const DiscBeamParams& p, const Vec3& d, const Vec3& th) {
 
 class DiscBeamSet::Impl : public Force::Custom::Implementation {
 public:
-    Impl(const SimbodyMatterSubsystem& matter, std::vector<DiscBeamParams> discs)
-        : discs_(std::move(discs)), kin_(matter)
+    Impl(SubsystemIndex ss, const SimbodyMatterSubsystem& matter, std::vector<DiscBeamParams> discs)
+        : ss_(ss), discs_(std::move(discs)), kin_(matter)
     {
         for (const auto& d : discs_) {
             slotI_.push_back(kin_.slotOf(d.bodyI));
@@ -129,6 +130,8 @@ public:
     }
 
     const std::vector<DiscBeamParams>& discs() const { return discs_; }
+
+    void realizeTopology(State& s) const override { cache_.allocate(s, ss_); }
 
     struct Eval {
         Vec3 d, theta, f_G, tauJ_G, r_IJ_G;
@@ -209,6 +212,7 @@ public:
 
     DiscBeamStatus status(const State& s, int i) const
     {
+        if (const DiscBeamStatus* c = cache_.find(s, i)) return *c;
         const int slots[2] = {slotI_[i], slotJ_[i]};
         kin_.fetch(s, slots, 2);
         return fetchedStatus(s, i);
@@ -216,10 +220,12 @@ public:
 
     void statuses(const State& s, std::vector<DiscBeamStatus>& out) const
     {
-        out.resize(discs_.size());
-        if (discs_.empty()) return;
-        kin_.fetch(s);
-        for (size_t i = 0; i < discs_.size(); ++i) out[i] = fetchedStatus(s, static_cast<int>(i));
+        cache_.read(s, out, [&](std::vector<DiscBeamStatus>& v) {
+            v.resize(discs_.size());
+            if (discs_.empty()) return;
+            kin_.fetch(s);
+            for (size_t i = 0; i < discs_.size(); ++i) v[i] = fetchedStatus(s, static_cast<int>(i));
+        });
     }
 
     /// Disc i's status from the kinematics in kin_.
@@ -245,14 +251,16 @@ public:
     }
 
 private:
+    SubsystemIndex ss_;
     std::vector<DiscBeamParams> discs_;
     detail::BodyKinematics kin_;
     std::vector<int> slotI_, slotJ_;
+    detail::StatusCache<DiscBeamStatus> cache_{Stage::Velocity};  // q and u only
 };
 
 DiscBeamSet::DiscBeamSet(GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter,
                          std::vector<DiscBeamParams> discs)
-    : Force::Custom(forces, new Impl(matter, std::move(discs)))
+    : Force::Custom(forces, new Impl(forces.getMySubsystemIndex(), matter, std::move(discs)))
 {
 }
 

@@ -1,6 +1,7 @@
 #include "hsm/elements/MuscleSet.h"
 
 #include "BodyKinematics.h"
+#include "StatusCache.h"
 
 #include <algorithm>
 #include <cmath>
@@ -170,6 +171,7 @@ public:
         }
         z0_ = s.allocateZ(ss_, z0);
         dv_ = s.allocateDiscreteVariable(ss_, Stage::Dynamics, new Value<std::vector<double>>(control));
+        cache_.allocate(s, ss_);
     }
 
     void calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const override
@@ -231,16 +233,19 @@ public:
 
     MuscleStatus status(const State& state, int i) const
     {
+        if (const MuscleStatus* c = cache_.find(state, i)) return *c;
         kin_.fetch(state, slot_.data() + first_[i], first_[i + 1] - first_[i]);  // this muscle's bodies only
         return fetchedStatus(state, i);
     }
 
     void statuses(const State& state, std::vector<MuscleStatus>& out) const
     {
-        out.resize(muscles_.size());
-        if (muscles_.empty()) return;
-        kin_.fetch(state);
-        for (size_t i = 0; i < muscles_.size(); ++i) out[i] = fetchedStatus(state, static_cast<int>(i));
+        cache_.read(state, out, [&](std::vector<MuscleStatus>& v) {
+            v.resize(muscles_.size());
+            if (muscles_.empty()) return;
+            kin_.fetch(state);
+            for (size_t i = 0; i < muscles_.size(); ++i) v[i] = fetchedStatus(state, static_cast<int>(i));
+        });
     }
 
     /// Muscle i's status from the kinematics in kin_.
@@ -540,6 +545,8 @@ private:
     mutable DiscreteVariableIndex dv_;
     detail::BodyKinematics kin_;
     ModelClockPtr clock_;
+    // Stimulus, stress, activation, strain and force: time, q, u, z and the controls.
+    detail::StatusCache<MuscleStatus> cache_{Stage::Dynamics};
 };
 
 MuscleSet::MuscleSet(GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter,

@@ -207,9 +207,14 @@ std::string Simulation::findImplausibleElement(const State& s) const
     constexpr double kMaxDiscRotation = 1.5707963267948966;  // rad
     constexpr double kMaxSpecificKineticEnergy = 5e5;         // J/kg: the whole model at 1000 m/s
     char buf[200];
-    system_.realize(s, Stage::Velocity);
-    // Each set's statuses in one pass (each body read once, not once per element): this runs
-    // at every print time, before the recorder asks the same elements again.
+    // Realised as far as the recorder will realise it next, the sets keep their statuses in the
+    // state for it (the muscles' need Dynamics); a state whose forces cannot be evaluated is
+    // looked at through its kinematics only.
+    try {
+        system_.realize(s, Stage::Acceleration);
+    } catch (const std::exception&) {
+        system_.realize(s, Stage::Velocity);
+    }
     const CubicSpringSet& springs = model_.springs();
     std::vector<CubicSpringStatus> springStatus;
     springs.statuses(s, springStatus);
