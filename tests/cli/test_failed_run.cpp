@@ -52,6 +52,22 @@ TEST(FailedRun, DivergenceIsReportedWithTimeAndBodyAndRowsAreKept)
     for (int r = 0; r < 5; ++r) EXPECT_NEAR(sim.recorder().row(r)[z], 0.01 + 0.1 * r, 1e-12);
 }
 
+TEST(FailedRun, TheDivergingRunStopsAtOnceWithTheDefaultMinimumStep)
+{
+    // min_step left at its default, 1e-12 s: the default integrator refuses the step that misses
+    // the accuracy there instead of creeping on in steps of 1e-12 s (Simbody's integrator, which
+    // accepts them, had not reached t = 0.5 s after 2 minutes).
+    std::string xml = kDiverging;
+    xml.replace(xml.find(" min_step=\"1e-9\""), std::string(" min_step=\"1e-9\"").size(), "");
+    hsm::Simulation sim(hsm::loadScenarioString(xml));
+    const hsm::RunResult res = sim.run();
+    EXPECT_FALSE(res.completed);
+    EXPECT_EQ(res.failure.rfind("integration failed at t = 0.49", 0), 0u) << res.failure;
+    EXPECT_NE(res.failure.find("at the minimum step size (1e-12 s)"), std::string::npos) << res.failure;
+    EXPECT_LT(res.steps, 1000);
+    EXPECT_EQ(sim.recorder().numRows(), 5);
+}
+
 TEST(FailedRun, ASpringTooStiffForTheMinimumStepIsNamed)
 {
     hsm::Simulation sim(hsm::loadScenarioString(kOverflowing));
