@@ -139,6 +139,31 @@ TEST(SetStatuses, MusclesAreEachMusclesStatusAndThePathLength)
     EXPECT_GT(active, 10);  // the comparison covers muscles under tension, not only slack ones
 }
 
+TEST(SetStatuses, FacetsAreEachFacetsStatus)
+{
+    const hsm::Simulation& sim = midRun().sim;
+    State s = sim.state();
+    sim.system().realize(s, Stage::Acceleration);  // the set keeps them from Dynamics on
+    const hsm::HydrodynamicFacetSet& facets = sim.model().facets();
+    std::vector<hsm::HydrodynamicFacetStatus> all;
+    facets.statuses(s, all);
+    ASSERT_EQ(static_cast<int>(all.size()), facets.size());
+    ASSERT_GE(facets.size(), 12);
+    const State f = fresh(s, sim.system(), Stage::Velocity);  // below Dynamics: computed one by one
+    int loaded = 0;
+    for (int i = 0; i < facets.size(); ++i) {
+        const hsm::HydrodynamicFacetStatus one = facets.status(f, i);
+        const std::string who = facets.params(i).name;
+        EXPECT_EQ(all[i].volume, one.volume) << who;
+        EXPECT_EQ(all[i].volumeRate, one.volumeRate) << who;
+        EXPECT_EQ(all[i].pressure, one.pressure) << who;
+        EXPECT_EQ(all[i].force, one.force) << who;
+        EXPECT_EQ(facets.status(s, i).pressure, one.pressure) << who;  // from the kept ones
+        if (one.pressure > 0) ++loaded;
+    }
+    EXPECT_GT(loaded, 0);
+}
+
 TEST(SetStatuses, StatusesKeptInTheStateFollowItsChanges)
 {
     const hsm::Simulation& sim = midRun().sim;

@@ -1,6 +1,7 @@
 #include "hsm/elements/HydrodynamicFacetSet.h"
 
 #include "BodyKinematics.h"
+#include "StatusCache.h"
 
 #include <cmath>
 #include <cstdio>
@@ -127,6 +128,7 @@ public:
 
     void realizeTopology(State& s) const override
     {
+        cache_.allocate(s, ss_);
         if (nz_ == 0) return;
         z0_ = s.allocateZ(ss_, Vector(nz_, 0.0));
         drainedDv_ = s.allocateDiscreteVariable(ss_, Stage::Dynamics, new Value<bool>(false));
@@ -224,8 +226,30 @@ public:
 
     HydrodynamicFacetStatus status(const State& state, int i) const
     {
+        if (const HydrodynamicFacetStatus* c = cache_.find(state, i)) return *c;
+        if (state.getSubsystemStage(ss_) >= Stage::Dynamics) {  // one pass for all: the next asks are free
+            std::vector<HydrodynamicFacetStatus> all;
+            statuses(state, all);
+            return all.at(i);
+        }
         const int slots[2] = {slotLower_[i], slotUpper_[i]};
         kin_.fetch(state, slots, 2);
+        return fetchedStatus(state, i);
+    }
+
+    void statuses(const State& state, std::vector<HydrodynamicFacetStatus>& out) const
+    {
+        cache_.read(state, out, [&](std::vector<HydrodynamicFacetStatus>& v) {
+            v.resize(facets_.size());
+            if (facets_.empty()) return;
+            kin_.fetch(state);
+            for (size_t i = 0; i < facets_.size(); ++i) v[i] = fetchedStatus(state, static_cast<int>(i));
+        });
+    }
+
+    /// Facet i's status from the kinematics in kin_.
+    HydrodynamicFacetStatus fetchedStatus(const State& state, int i) const
+    {
         const HydrodynamicFacetParams& p = facets_[i];
         const Geometry g = geometry(i);
         const double pc = hydrodynamicFacetPressure(p, g.V, g.Vdot, xSeen(branches(state), i, g.V, g.Vdot));
@@ -310,6 +334,7 @@ private:
     mutable DiscreteVariableIndex drainedDv_;
     mutable std::vector<double> V_;  // each facet's volume, left by calcForce for realizeDynamics
     detail::BodyKinematics kin_;
+    detail::StatusCache<HydrodynamicFacetStatus> cache_{Stage::Dynamics};  // the pressure: q, u, z and drained
 };
 
 HydrodynamicFacetSet::HydrodynamicFacetSet(GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter,
@@ -336,6 +361,11 @@ int HydrodynamicFacetSet::indexOf(const std::string& name) const
 }
 
 HydrodynamicFacetStatus HydrodynamicFacetSet::status(const State& state, int i) const { return impl().status(state, i); }
+
+void HydrodynamicFacetSet::statuses(const State& state, std::vector<HydrodynamicFacetStatus>& out) const
+{
+    impl().statuses(state, out);
+}
 
 double HydrodynamicFacetSet::potentialEnergy(const State& state) const { return impl().calcPotentialEnergy(state); }
 

@@ -143,6 +143,9 @@ public:
     /// Volume, volume rate, pressure and force of facet i; needs the state realised to Velocity.
     /// Does not throw for a collapsed facet (the volume shows it).
     HydrodynamicFacetStatus status(const SimTK::State& state, int i) const;
+    /// Every facet's status, each body read once: the same bits as status(state, i) for each i.
+    /// Kept in the state once it is realised to Dynamics, so later calls on it are free.
+    void statuses(const SimTK::State& state, std::vector<HydrodynamicFacetStatus>& out) const;
     /// Elastic energy stored in all the facets (J).
     double potentialEnergy(const SimTK::State& state) const;
     /// Consolidation strain x of facet i (0 for a facet without a relaxing branch).
