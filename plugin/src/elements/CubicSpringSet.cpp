@@ -94,12 +94,7 @@ public:
 
     void statuses(const State& state, std::vector<CubicSpringStatus>& out) const
     {
-        cache_.read(state, out, [&](std::vector<CubicSpringStatus>& v) {
-            v.resize(springs_.size());
-            if (springs_.empty()) return;
-            kin_.fetch(state);
-            for (size_t i = 0; i < springs_.size(); ++i) v[i] = fetchedStatus(i);
-        });
+        cache_.readEach(state, out, springs_.size(), [&] { kin_.fetch(state); }, [&](int i) { return fetchedStatus(i); });
     }
 
 private:

@@ -220,12 +220,7 @@ public:
 
     void statuses(const State& s, std::vector<DiscBeamStatus>& out) const
     {
-        cache_.read(s, out, [&](std::vector<DiscBeamStatus>& v) {
-            v.resize(discs_.size());
-            if (discs_.empty()) return;
-            kin_.fetch(s);
-            for (size_t i = 0; i < discs_.size(); ++i) v[i] = fetchedStatus(s, static_cast<int>(i));
-        });
+        cache_.readEach(s, out, discs_.size(), [&] { kin_.fetch(s); }, [&](int i) { return fetchedStatus(s, i); });
     }
 
     /// Disc i's status from the kinematics in kin_.

@@ -239,12 +239,7 @@ public:
 
     void statuses(const State& state, std::vector<HydrodynamicFacetStatus>& out) const
     {
-        cache_.read(state, out, [&](std::vector<HydrodynamicFacetStatus>& v) {
-            v.resize(facets_.size());
-            if (facets_.empty()) return;
-            kin_.fetch(state);
-            for (size_t i = 0; i < facets_.size(); ++i) v[i] = fetchedStatus(state, static_cast<int>(i));
-        });
+        cache_.readEach(state, out, facets_.size(), [&] { kin_.fetch(state); }, [&](int i) { return fetchedStatus(state, i); });
     }
 
     /// Facet i's status from the kinematics in kin_.

@@ -240,12 +240,7 @@ public:
 
     void statuses(const State& state, std::vector<MuscleStatus>& out) const
     {
-        cache_.read(state, out, [&](std::vector<MuscleStatus>& v) {
-            v.resize(muscles_.size());
-            if (muscles_.empty()) return;
-            kin_.fetch(state);
-            for (size_t i = 0; i < muscles_.size(); ++i) v[i] = fetchedStatus(state, static_cast<int>(i));
-        });
+        cache_.readEach(state, out, muscles_.size(), [&] { kin_.fetch(state); }, [&](int i) { return fetchedStatus(state, i); });
     }
 
     /// Muscle i's status from the kinematics in kin_.

@@ -40,6 +40,19 @@ public:
         out = v;
     }
 
+    /// read() for a set of n elements whose statuses come one by one from status(i) after
+    /// prepare() (the set reading its bodies' kinematics once).
+    template <class Prepare, class One>
+    void readEach(const SimTK::State& s, std::vector<Status>& out, size_t n, Prepare&& prepare, One&& status) const
+    {
+        read(s, out, [&](std::vector<Status>& v) {
+            v.resize(n);
+            if (n == 0) return;
+            prepare();
+            for (size_t i = 0; i < n; ++i) v[i] = status(static_cast<int>(i));
+        });
+    }
+
     /// Element i's stored status, or null if none is valid for this state.
     const Status* find(const SimTK::State& s, int i) const
     {
