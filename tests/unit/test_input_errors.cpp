@@ -787,6 +787,16 @@ TEST(InputErrors, TwoMistakesInOneElementAreBothReported)
                    "t.xml:7: error: <simulation>: end time 0 s is not after start time 0 s"});
 }
 
+TEST(InputErrors, MinimumStepAboveTheMaximumIsAnError)
+{
+    const char* xml = R"(<hsm version="1">
+  <model><body name="A" mass="1" inertia="1 1 1"/></model>
+  <simulation end="0.1" print_interval="0.01" min_step="1e-3" max_step="1e-4"/>
+</hsm>
+)";
+    expectExactly(check(xml), {"t.xml:3: error: <simulation>: min_step 0.001 s is larger than max_step 0.0001 s"});
+}
+
 // Line numbers are not identities: an error in one element must not hide the errors of
 // another element that happens to start on the same line.
 TEST(InputErrors, ErrorInOneElementDoesNotHideErrorsOfAnotherOnTheSameLine)

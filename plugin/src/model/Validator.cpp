@@ -680,6 +680,10 @@ private:
                 d_.error(s.loc, label, "print_interval " + num(s.print_interval) + " s is longer than the run (" +
                                            num(s.end - s.start) + " s)");
         }
+        // Both bounds apply to every step, so a minimum above the maximum has no meaning (the
+        // integrators would silently use one of them).
+        if (s.min_step && s.max_step && std::isfinite(*s.min_step) && std::isfinite(*s.max_step) && *s.min_step > *s.max_step)
+            d_.error(s.loc, label, "min_step " + num(*s.min_step) + " s is larger than max_step " + num(*s.max_step) + " s");
         for (const auto& o : s.outputs) {
             const auto& known = channelQuantities(o.kind);
             const std::set<std::string> allowed(known.begin(), known.end());
