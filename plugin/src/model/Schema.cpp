@@ -357,7 +357,8 @@ std::vector<ElementDef> makeSchema()
           {"max_step", K::Real, "s", OPT, nullptr, R::Positive, "", "Largest step the integrator may take."},
           {"min_step", K::Real, "s", OPT, "1e-12", R::Positive, "",
            "Smallest step the integrator may take: a run that would need smaller steps to meet `accuracy` "
-           "stops there with partial results and the reason, instead of crawling on."},
+           "stops there with partial results and the reason, instead of crawling on (with rk-merson; Simbody's "
+           "integrators accept the step at min_step and go on). At most max_step."},
           {"units", K::Choice, "", OPT, "SI", R::Any, "SI|English",
            "Units of the output files: SI (kg m s N) or English (slug ft s lbf). Input is always SI."},
           {"initial_state", K::Text, "", OPT, nullptr, R::Any, "",
