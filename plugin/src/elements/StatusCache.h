@@ -28,7 +28,7 @@ public:
     template <class Compute>
     void read(const SimTK::State& s, std::vector<Status>& out, Compute&& compute) const
     {
-        if (!index_.isValid() || s.getSubsystemStage(ss_) < dependsOn_) {
+        if (!usable(s)) {
             compute(out);
             return;
         }
@@ -56,12 +56,14 @@ public:
     /// Element i's stored status, or null if none is valid for this state.
     const Status* find(const SimTK::State& s, int i) const
     {
-        if (!index_.isValid() || s.getSubsystemStage(ss_) < dependsOn_ || !s.isCacheValueRealized(ss_, index_))
-            return nullptr;
+        if (!usable(s) || !s.isCacheValueRealized(ss_, index_)) return nullptr;
         return &SimTK::Value<std::vector<Status>>::downcast(s.getCacheEntry(ss_, index_)).get().at(i);
     }
 
 private:
+    /// Allocated, and the state realised as far as the entry's stage.
+    bool usable(const SimTK::State& s) const { return index_.isValid() && s.getSubsystemStage(ss_) >= dependsOn_; }
+
     const SimTK::Stage dependsOn_;
     // Set in realizeTopology(), which Simbody calls on the const implementation.
     mutable SimTK::SubsystemIndex ss_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 #include <stdexcept>
 
 using namespace SimTK;
@@ -136,17 +137,25 @@ double MersonStepper::errorNorm()
     zTmp_.resize(nz);
     for (int i = 0; i < nu; ++i) uTmp_[i] = err_[nq + i] * uScale_[i];
     for (int i = 0; i < nz; ++i) zTmp_[i] = err_[nq + nu + i] * zScale_[i];
-    const double eq = rms(&dqw_[0], nq), eu = rms(uTmp_.data(), nu), ez = rms(zTmp_.data(), nz);
+    norms_[0] = rms(&dqw_[0], nq);
+    norms_[1] = rms(uTmp_.data(), nu);
+    norms_[2] = rms(zTmp_.data(), nz);
+    return std::max({norms_[0], norms_[1], norms_[2]});
+}
+
+std::pair<char, int> MersonStepper::worstComponent() const
+{
+    // From the last errorNorm()'s terms, which stay in their buffers until the next attempt.
     const auto largest = [](const double* v, int n) {
         int w = 0;
         for (int i = 1; i < n; ++i)
             if (!(std::abs(v[i]) <= std::abs(v[w]))) w = i;  // a NaN counts as the largest
         return w;
     };
-    if (!(eq < eu || eq < ez)) worstKind_ = 'q', worstIndex_ = largest(&dqw_[0], nq);
-    else if (!(eu < ez)) worstKind_ = 'u', worstIndex_ = largest(uTmp_.data(), nu);
-    else worstKind_ = 'z', worstIndex_ = largest(zTmp_.data(), nz);
-    return std::max({eq, eu, ez});
+    const double eq = norms_[0], eu = norms_[1], ez = norms_[2];
+    if (!(eq < eu || eq < ez)) return {'q', largest(&dqw_[0], dqw_.size())};
+    if (!(eu < ez)) return {'u', largest(uTmp_.data(), static_cast<int>(uTmp_.size()))};
+    return {'z', largest(zTmp_.data(), static_cast<int>(zTmp_.size()))};
 }
 
 double MersonStepper::nextStepSize(double err, bool limited) const
@@ -174,7 +183,8 @@ void MersonStepper::restore(double t0)
 
 void MersonStepper::fail(double t, const std::string& why, bool withWorst, std::shared_ptr<const State> trial) const
 {
-    throw Failure(t, why, withWorst ? worstKind_ : 0, withWorst ? worstIndex_ : -1, std::move(trial));
+    const std::pair<char, int> worst = withWorst ? worstComponent() : std::pair<char, int>{0, -1};
+    throw Failure(t, why, worst.first, worst.second, std::move(trial));
 }
 
 bool MersonStepper::step(double tStop)
@@ -230,13 +240,16 @@ bool MersonStepper::step(double tStop)
             std::copy(y1_.begin(), y1_.end(), &state_.updY()[0]);
             if (project()) {
                 err = errorNorm();
+                lastFailedErrorTest = true;
                 if (std::isfinite(err)) {
-                    std::snprintf(buf, sizeof buf, "the error test failed: error %.3g times the accuracy", err / options_.accuracy);
-                    lastFailure = buf;
+                    if (err > options_.accuracy) {  // words only for a failure: this runs at every step
+                        std::snprintf(buf, sizeof buf, "the error test failed: error %.3g times the accuracy",
+                                      err / options_.accuracy);
+                        lastFailure = buf;
+                    }
                 } else {
                     lastFailure = "the error test failed: the error estimate is not finite";
                 }
-                lastFailedErrorTest = true;
             } else {
                 err = Infinity;
                 lastFailure = "the constraints could not be met";

@@ -51,6 +51,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hsm {
@@ -107,8 +108,10 @@ private:
     /// Projects the state (time t1, y1 set) onto the constraints and removes the constraint-
     /// normal part of the error estimate; false if the projection failed.
     bool project();
-    /// Simbody's weighted RMS error norm of err_ (see the file comment); worst_ names its largest term.
+    /// Simbody's weighted RMS error norm of err_ (see the file comment).
     double errorNorm();
+    /// Where the last errorNorm()'s largest term was: 'q', 'u' or 'z' and the index there.
+    std::pair<char, int> worstComponent() const;
     double nextStepSize(double err, bool limited) const;
     /// Puts the state back at the start of the step (t0, y0_).
     void restore(double t0);
@@ -122,8 +125,7 @@ private:
     int stepsTaken_ = 0, stepsAttempted_ = 0, errorTestFailures_ = 0, realizations_ = 0;
     std::vector<double> y0_, f0_, f1_, f2_, f3_, f4_, yhat_, y1_, ytmp_, err_, uScale_, zScale_, uTmp_, zTmp_;
     SimTK::Vector qErr_, uErr_, dqu_, dqw_;
-    char worstKind_ = 0;
-    int worstIndex_ = -1;
+    double norms_[3] = {0, 0, 0};  // the last errorNorm()'s q, u and z terms
 };
 
 }  // namespace hsm
