@@ -810,7 +810,7 @@ TEST(InputErrors, TwoMistakesInOneElementAreBothReported)
                    "t.xml:5: error: body 'A': inertia violates the triangle inequality: principal moments 1 1 3 kg "
                    "m^2, and 3 > 1 + 1",
                    "t.xml:7: error: <simulation>: unknown attribute 'step' (known: start, end, print_interval, "
-                   "accuracy, integrator, step_control, max_step, min_step, units, initial_state)",
+                   "accuracy, integrator, step_control, rows, max_step, min_step, units, initial_state)",
                    "t.xml:7: error: <simulation>: end time 0 s is not after start time 0 s"});
 }
 
@@ -839,6 +839,31 @@ TEST(InputErrors, StepControlIsOnlyForRkMerson)
 </hsm>
 )";
     expectExactly(check(unknown), {"t.xml:3: error: <simulation>: attribute 'step_control': 'fast' is not one of pi|simbody"});
+}
+
+// Only hsm's own rk-merson stepper interpolates rows; Simbody's integrators would stop at every
+// row whatever the attribute said.
+TEST(InputErrors, InterpolatedRowsAreOnlyForRkMerson)
+{
+    const char* xml = R"(<hsm version="1">
+  <model><body name="A" mass="1" inertia="1 1 1"/></model>
+  <simulation end="0.1" print_interval="0.01" integrator="cpodes-bdf" rows="interpolated"/>
+</hsm>
+)";
+    expectExactly(check(xml), {"t.xml:3: error: <simulation>: rows=\"interpolated\" needs integrator rk-merson, not "
+                               "cpodes-bdf (whose rows are exact stops)"});
+    const char* exact = R"(<hsm version="1">
+  <model><body name="A" mass="1" inertia="1 1 1"/></model>
+  <simulation end="0.1" print_interval="0.01" integrator="cpodes-bdf" rows="exact"/>
+</hsm>
+)";
+    expectExactly(check(exact), {});
+    const char* unknown = R"(<hsm version="1">
+  <model><body name="A" mass="1" inertia="1 1 1"/></model>
+  <simulation end="0.1" print_interval="0.01" rows="dense"/>
+</hsm>
+)";
+    expectExactly(check(unknown), {"t.xml:3: error: <simulation>: attribute 'rows': 'dense' is not one of exact|interpolated"});
 }
 
 // Line numbers are not identities: an error in one element must not hide the errors of

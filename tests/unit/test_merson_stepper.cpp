@@ -150,6 +150,78 @@ TEST(MersonStepper, PiControlRejectsFewerStepsAtTheStabilityLimit)
     EXPECT_LT(simbody.worst, 2e-5);
 }
 
+TEST(MersonStepper, InterpolatedRowsMeetTheHermiteErrorBound)
+{
+    // Rows every 1 ms between steps of several ms. The cubic Hermite interpolant of a function g
+    // on a step of length h errs by at most h^4/384 max|d4g/dt4|; interpolating the ends' errors
+    // (eps in g, delta in dg/dt) adds at most max|eps| + h/4 max|delta| (the basis: h00 + h01 = 1,
+    // |h10| + |h11| = theta (1 - theta) <= 1/4). For x = x0 cos(w t), d4x/dt4 = w^4 x, and the
+    // ends' errors are the integrator's, measured at every step's end.
+    const double x0 = 0.1, w = 20;
+    Oscillator o;
+    hsm::MersonStepper m(o.system, accuracy(1e-6));
+    m.initialize(o.state);
+    double epsX = 0, epsV = 0, hMax = 0, worstX = 0, worstV = 0, boundX = 0, boundV = 0;
+    int inside = 0;
+    const auto ends = [&] {
+        const double t = m.time();
+        epsX = std::max(epsX, std::abs(o.block.getQ(m.state()) - x0 * std::cos(w * t)));
+        epsV = std::max(epsV, std::abs(o.block.getU(m.state()) + x0 * w * std::sin(w * t)));
+        hMax = std::max(hMax, m.time() - m.tPrevious());
+    };
+    for (int k = 1; k <= 500; ++k) {
+        const double t = 0.001 * k;
+        while (m.time() < t) {
+            m.step(0.5);
+            ends();
+        }
+        inside += t < m.time();
+        m.interpolate(t);
+        EXPECT_EQ(m.state().getTime(), t);
+        worstX = std::max(worstX, std::abs(o.block.getQ(m.state()) - x0 * std::cos(w * t)));
+        worstV = std::max(worstV, std::abs(o.block.getU(m.state()) + x0 * w * std::sin(w * t)));
+        const double h = m.time() - m.tPrevious(), h4 = h * h * h * h / 384;
+        boundX = std::max(boundX, h4 * std::pow(w, 4) * x0 + epsX + h / 4 * epsV);
+        boundV = std::max(boundV, h4 * std::pow(w, 5) * x0 + epsV + h / 4 * w * w * epsX);
+    }
+    std::printf("%d steps (longest %.3g ms), %d of 500 rows inside a step; worst x error %.3g m (bound %.3g), "
+                "v error %.3g m/s (bound %.3g); at the steps' ends %.3g m, %.3g m/s\n",
+                m.numStepsTaken(), 1e3 * hMax, inside, worstX, boundX, worstV, boundV, epsX, epsV);
+    EXPECT_LT(m.numStepsTaken(), 250);  // the rows did not shorten the steps
+    EXPECT_GT(inside, 400);
+    EXPECT_LE(worstX, boundX);
+    EXPECT_LE(worstV, boundV);
+    // At a step's end the row is the step's state itself.
+    EXPECT_EQ(m.state().getTime(), m.time());
+}
+
+TEST(MersonStepper, InterpolatedStateOfAFreeBodyIsProjected)
+{
+    // Between two unit quaternions the interpolant is not of unit length; the row is projected
+    // (normalised) as a step's end is, whenever it is off by more than the constraint tolerance
+    // (0.1 x accuracy).
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    MobilizedBody::Free body(matter.Ground(), Transform(), Body::Rigid(MassProperties(1, Vec3(0), Inertia(1, 2, 3))),
+                             Transform());
+    State s = system.realizeTopology();
+    body.setUToFitAngularVelocity(s, Vec3(30, 2, 10));
+    hsm::MersonStepper m(system, accuracy(1e-4));
+    m.initialize(s);
+    m.step(1);
+    m.step(1);
+    const double tA = m.tPrevious(), tB = m.time();
+    ASSERT_GT(tB - tA, 1e-3);
+    m.interpolate(0.5 * (tA + tB));
+    const Vec4 q = Vec4::getAs(&m.state().getQ()[0]);
+    EXPECT_NEAR(q.norm(), 1, 1e-5);
+    EXPECT_GE(m.state().getSystemStage(), Stage::Acceleration);
+    // The integrator's own state is kept: the next step starts at tB.
+    m.step(1);
+    EXPECT_EQ(m.tPrevious(), tB);
+    EXPECT_THROW(m.interpolate(tA), std::logic_error);
+}
+
 TEST(MersonStepper, ErrorScalesWithTheFourthPowerOfTheStep)
 {
     // Fixed steps (min = max): the 4th-order method's global error falls 16-fold when h halves.
@@ -286,8 +358,13 @@ TEST(MersonStepper, TakesTheStepsOfSimbodysIntegratorOnTheHcsm)
     const auto run = [&](hsm::IntegratorKind kind) {
         sc.simulation.integrator = kind;
         // Simbody's rule in the own stepper (rk-merson's default is a PI controller).
-        if (kind == hsm::IntegratorKind::RungeKuttaMerson) sc.simulation.step_control = hsm::StepControl::Simbody;
-        else sc.simulation.step_control.reset();
+        if (kind == hsm::IntegratorKind::RungeKuttaMerson) {
+            sc.simulation.step_control = hsm::StepControl::Simbody;
+            sc.simulation.rows = hsm::RowTiming::Exact;  // Simbody's integrator stops at every row
+        } else {
+            sc.simulation.step_control.reset();
+            sc.simulation.rows.reset();
+        }
         auto sim = std::make_unique<hsm::Simulation>(sc);
         const hsm::RunResult r = sim->run();
         EXPECT_TRUE(r.completed) << r.failure;
@@ -296,9 +373,13 @@ TEST(MersonStepper, TakesTheStepsOfSimbodysIntegratorOnTheHcsm)
     const auto [own, ownRun] = run(hsm::IntegratorKind::RungeKuttaMerson);
     const auto [simbody, simbodyRun] = run(hsm::IntegratorKind::RungeKuttaMersonSimbody);
     EXPECT_EQ(ownRun.steps, simbodyRun.steps);
-    EXPECT_NEAR(ownRun.realizations, simbodyRun.realizations, 2);
     const hsm::Recorder& a = own->recorder();
     const hsm::Recorder& b = simbody->recorder();
+    // The same realisations, counted differently: the own stepper realises each step's end itself
+    // (the next step's f0) and counts it; with Simbody's, the recorder makes that realisation at
+    // each row after the first, and Simbody does not count it.
+    EXPECT_NEAR(ownRun.realizations, simbodyRun.realizations + (b.numRows() - 1), 2)
+        << ownRun.realizations << " against " << simbodyRun.realizations << " and " << b.numRows() << " rows";
     ASSERT_EQ(a.numRows(), b.numRows());
     int differing = 0;
     for (int r = 0; r < a.numRows(); ++r)

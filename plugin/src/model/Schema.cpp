@@ -379,6 +379,14 @@ std::vector<ElementDef> makeSchema()
            "that rejects fewer steps where a stiff mode limits the step (6-10 % fewer evaluations on the HCSM "
            "scenarios, docs/performance.md); simbody, Simbody's own rule, with which rk-merson takes exactly the "
            "steps of rk-merson-simbody. Only with integrator rk-merson."},
+          {"rows", K::Choice, "", OPT, "exact", R::Any, "exact|interpolated",
+           "How the output rows are made (docs/theory.md §15). exact: a step ends at every print time, so each "
+           "row carries only the integrator's error. interpolated: rk-merson takes the steps its accuracy "
+           "allows and each row is the state at the print time interpolated between two steps (cubic "
+           "Hermite, then prescribed, projected and realised): faster when the print interval is shorter "
+           "than the steps (the NBDL run: 9 % fewer evaluations), with an interpolation error of its own "
+           "(there 2-3 times the exact rows' error). Only with integrator rk-merson; with rk-merson and a "
+           "system with events the rows are exact."},
           {"max_step", K::Real, "s", OPT, nullptr, R::Positive, "", "Largest step the integrator may take."},
           {"min_step", K::Real, "s", OPT, "1e-12", R::Positive, "",
            "Smallest step the integrator may take: a run that would need smaller steps to meet `accuracy` "

@@ -31,6 +31,11 @@ const char* toString(StepControl c)
     return c == StepControl::Simbody ? "simbody" : "pi";
 }
 
+const char* toString(RowTiming r)
+{
+    return r == RowTiming::Exact ? "exact" : "interpolated";
+}
+
 const char* toString(ElementKind k)
 {
     switch (k) {

@@ -700,6 +700,10 @@ private:
         // Simbody's integrators have their own step control; a step_control there would be ignored.
         if (s.step_control && s.integrator != IntegratorKind::RungeKuttaMerson)
             d_.error(s.loc, label, std::string("step_control applies only to integrator rk-merson, not ") + toString(s.integrator));
+        // Only hsm's own stepper has a dense output; Simbody's integrators stop at every row.
+        if (s.rows == RowTiming::Interpolated && s.integrator != IntegratorKind::RungeKuttaMerson)
+            d_.error(s.loc, label, std::string("rows=\"interpolated\" needs integrator rk-merson, not ") + toString(s.integrator) +
+                                       " (whose rows are exact stops)");
         for (const auto& o : s.outputs) {
             const auto& known = channelQuantities(o.kind);
             const std::set<std::string> allowed(known.begin(), known.end());

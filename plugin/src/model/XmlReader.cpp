@@ -828,6 +828,7 @@ private:
         s.min_step = a.optReal("min_step");
         s.integrator = integrator(a.text("integrator"));
         if (a.given("step_control")) s.step_control = a.text("step_control") == "simbody" ? StepControl::Simbody : StepControl::PI;
+        if (a.given("rows")) s.rows = a.text("rows") == "exact" ? RowTiming::Exact : RowTiming::Interpolated;
         s.units = a.text("units") == "English" ? OutputUnits::English : OutputUnits::SI;
         if (a.has("initial_state")) {
             fs::path p = a.text("initial_state");

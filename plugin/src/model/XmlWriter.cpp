@@ -322,6 +322,7 @@ void addSimulation(XMLElement* root, const SimulationSpec& s)
     set(e, "accuracy", s.accuracy);
     set(e, "integrator", toString(s.integrator));
     if (s.step_control) set(e, "step_control", toString(*s.step_control));
+    if (s.rows) set(e, "rows", toString(*s.rows));
     if (s.max_step) set(e, "max_step", *s.max_step);
     if (s.min_step) set(e, "min_step", *s.min_step);
     set(e, "units", s.units == OutputUnits::English ? "English" : "SI");

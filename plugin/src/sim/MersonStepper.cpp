@@ -31,10 +31,10 @@ double rms(const double* v, int n)
 // 1 / max(|v|, 1/w): a relative measure for large values, an absolute one (in units of 1/w) for small.
 // Written as Simbody rounds it (w itself, not 1/(1/w), and the test |v| w > 1), so that the two
 // integrators' error norms agree to the last bit and they take the same steps.
-void errorScale(const Vector& v, const Vector& w, std::vector<double>& out)
+void errorScale(const double* v, const Vector& w, std::vector<double>& out)
 {
-    out.resize(v.size());
-    for (int i = 0; i < v.size(); ++i) {
+    out.resize(w.size());
+    for (int i = 0; i < w.size(); ++i) {
         const double a = std::abs(v[i]);
         out[i] = a * w[i] > 1 ? 1 / a : w[i];
     }
@@ -100,10 +100,10 @@ void MersonStepper::initialize(const State& initial)
     system_.realize(state_, Stage::Velocity);
     res.clear();
     system_.projectU(state_, noErrorEstimate, opt, res);
-    system_.realize(state_, Stage::Acceleration);
-    ++realizations_;
     const int n = state_.getNY();
-    for (auto* v : {&y0_, &f0_, &f1_, &f2_, &f3_, &f4_, &yhat_, &y1_, &ytmp_, &err_}) v->assign(n, 0.0);
+    for (auto* v : {&y0_, &f0_, &f1_, &f2_, &f3_, &f4_, &yhat_, &y1_, &ytmp_, &err_, &yA_, &fA_}) v->assign(n, 0.0);
+    finishStep();
+    tA_ = t_;
     qErr_.resize(state_.getNQ());
     uErr_.resize(state_.getNU());
     dqu_.resize(state_.getNU());
@@ -219,8 +219,53 @@ double MersonStepper::piStepSize(double err, bool limited, double hTried)
     return h;
 }
 
+void MersonStepper::finishStep()
+{
+    system_.realize(state_, Stage::Acceleration);
+    ++realizations_;
+    // At the start of the next continuous interval, before anything (an interpolated row) realises
+    // another state whose update values would be swapped in instead.
+    state_.autoUpdateDiscreteVariables();
+    const int n = state_.getNY();
+    t_ = state_.getTime();
+    std::copy(&state_.getY()[0], &state_.getY()[0] + n, y0_.begin());
+    std::copy(&state_.getYDot()[0], &state_.getYDot()[0] + n, f0_.begin());
+    atStepEnd_ = true;
+}
+
+void MersonStepper::interpolate(double t)
+{
+    if (!(t > tA_ && t <= t_))
+        throw std::logic_error("MersonStepper::interpolate: t is not within the last step");
+    if (t == t_ && atStepEnd_) return;
+    // Cubic Hermite through (tA, yA, fA) and (tB, yB, fB), the last step's ends.
+    const double h = t_ - tA_, th = (t - tA_) / h, th2 = th * th, th3 = th2 * th;
+    const double c0 = 2 * th3 - 3 * th2 + 1, cf0 = h * (th3 - 2 * th2 + th), c1 = 3 * th2 - 2 * th3, cf1 = h * (th3 - th2);
+    const int n = state_.getNY();
+    Vector& y = state_.updY();
+    for (int i = 0; i < n; ++i) y[i] = c0 * yA_[i] + cf0 * fA_[i] + c1 * y0_[i] + cf1 * f0_[i];
+    state_.updTime() = t;
+    atStepEnd_ = false;
+    // Made consistent as a step's end is: prescribed, projected (quaternions normalised).
+    ProjectOptions opt(consTol_);
+    opt.setOption(ProjectOptions::LocalOnly);
+    ProjectResults res;
+    Vector noErrorEstimate;
+    system_.realize(state_, Stage::Time);
+    system_.prescribeQ(state_);
+    system_.realize(state_, Stage::Position);
+    system_.projectQ(state_, noErrorEstimate, opt, res);
+    system_.prescribeU(state_);
+    system_.realize(state_, Stage::Velocity);
+    res.clear();
+    system_.projectU(state_, noErrorEstimate, opt, res);
+    system_.realize(state_, Stage::Acceleration);
+    ++realizations_;
+}
+
 void MersonStepper::restore(double t0)
 {
+    atStepEnd_ = false;
     state_.updTime() = t0;
     std::copy(y0_.begin(), y0_.end(), &state_.updY()[0]);
     try {
@@ -238,18 +283,12 @@ void MersonStepper::fail(double t, const std::string& why, bool withWorst, std::
 
 bool MersonStepper::step(double tStop)
 {
-    const double t0 = state_.getTime();
+    // y0_ and f0_ hold the last step's end (finishStep()); state_ may show an interpolated row.
+    const double t0 = t_;
     if (!(tStop > t0)) return true;
-    const int n = state_.getNY();
-    if (state_.getSystemStage() < Stage::Acceleration) {
-        system_.realize(state_, Stage::Acceleration);  // a caller (the recorder) usually did this
-        ++realizations_;
-    }
-    state_.autoUpdateDiscreteVariables();
-    std::copy(&state_.getY()[0], &state_.getY()[0] + n, y0_.begin());
-    std::copy(&state_.getYDot()[0], &state_.getYDot()[0] + n, f0_.begin());
-    errorScale(state_.getU(), state_.getUWeights(), uScale_);
-    errorScale(state_.getZ(), state_.getZWeights(), zScale_);
+    const int n = state_.getNY(), nq = state_.getNQ(), nu = state_.getNU();
+    errorScale(y0_.data() + nq, state_.getUWeights(), uScale_);
+    errorScale(y0_.data() + nq + nu, state_.getZWeights(), zScale_);
     std::string lastFailure;  // what the last failed attempt found
     bool lastFailedErrorTest = false;
     char buf[160];
@@ -317,6 +356,22 @@ bool MersonStepper::step(double tStop)
             lastFailedErrorTest = false;
         }
         if (err <= options_.accuracy) {
+            // The next step's f0, and the interpolant's end: a force element that refuses the
+            // new state fails the attempt, as it would in a stage.
+            std::swap(yA_, y0_);
+            std::swap(fA_, f0_);
+            try {
+                finishStep();
+            } catch (const std::exception& e) {
+                std::swap(yA_, y0_);
+                std::swap(fA_, f0_);
+                err = Infinity;
+                lastFailure = e.what();
+                lastFailedErrorTest = false;
+            }
+        }
+        if (err <= options_.accuracy) {
+            tA_ = t0;
             h_ = nextStepSize(err, limited, h);
             ++stepsTaken_;
             return t1 == tStop;

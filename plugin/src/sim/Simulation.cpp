@@ -78,8 +78,9 @@ class Stepper {
 public:
     virtual ~Stepper() = default;
     virtual void initialize(const State& s) = 0;
-    /// Advances towards t (with oneStep, by one internal step only); true when at t.
-    virtual bool advance(double t, bool oneStep) = 0;
+    /// Advances towards t (with oneStep, by one internal step only); true when state() is at t.
+    /// `stepped`: whether a step was taken (an interpolated row may need none).
+    virtual bool advance(double t, bool oneStep, bool& stepped) = 0;
     virtual const State& state() const = 0;
     virtual int steps() const = 0;
     virtual int realizations() const = 0;
@@ -87,13 +88,29 @@ public:
 
 class OwnMerson final : public Stepper {
 public:
-    OwnMerson(const System& sys, const MersonStepperOptions& o) : m_(sys, o) {}
+    /// lastStop: with interpolated rows, the time no step goes beyond (the last row's); NaN for exact stops.
+    OwnMerson(const System& sys, const MersonStepperOptions& o, double lastStop) : m_(sys, o), lastStop_(lastStop) {}
     void initialize(const State& s) override { m_.initialize(s); }
-    bool advance(double t, bool oneStep) override
+    bool advance(double t, bool oneStep, bool& stepped) override
     {
-        if (oneStep) return m_.step(t);
-        m_.stepTo(t);
-        return true;
+        stepped = false;
+        if (std::isnan(lastStop_)) {
+            stepped = true;
+            if (oneStep) return m_.step(t);
+            m_.stepTo(t);
+            return true;
+        }
+        // The steps do not depend on the rows, whether taken one at a time or not.
+        for (;;) {
+            if (t <= m_.time()) {
+                m_.interpolate(t);
+                return true;
+            }
+            if (!(m_.time() < lastStop_)) throw std::logic_error("hsm: a row after the last stop");
+            m_.step(lastStop_);
+            stepped = true;
+            if (oneStep) return false;
+        }
     }
     const State& state() const override { return m_.state(); }
     int steps() const override { return m_.numStepsTaken(); }
@@ -101,6 +118,7 @@ public:
 
 private:
     MersonStepper m_;
+    double lastStop_;
 };
 
 class SimbodyIntegrator final : public Stepper {
@@ -114,7 +132,11 @@ public:
         }
     }
     void initialize(const State& s) override { ts_.initialize(s); }
-    bool advance(double t, bool) override { return ts_.stepTo(t) == Integrator::ReachedReportTime; }
+    bool advance(double t, bool, bool& stepped) override
+    {
+        stepped = true;
+        return ts_.stepTo(t) == Integrator::ReachedReportTime;
+    }
     const State& state() const override { return ts_.getState(); }
     int steps() const override { return in_->getNumStepsTaken(); }
     int realizations() const override { return in_->getNumRealizations(); }
@@ -125,9 +147,10 @@ private:
 };
 
 /// The scenario's integrator. rk-merson is hsm's MersonStepper (Simbody's method with flat
-/// arrays) unless the system has events, which only Simbody's integrators handle.
+/// arrays) unless the system has events, which only Simbody's integrators handle. lastRow: the
+/// time of the last row when the rows may be interpolated (a run), NaN when each row is a stop.
 std::unique_ptr<Stepper> makeStepper(const SimulationSpec& spec, const MultibodySystem& sys, const State& s,
-                                     bool everyStep)
+                                     bool everyStep, double lastRow = std::numeric_limits<double>::quiet_NaN())
 {
     if (spec.integrator == IntegratorKind::RungeKuttaMerson && MersonStepper::supports(sys, s)) {
         MersonStepperOptions o;
@@ -135,7 +158,8 @@ std::unique_ptr<Stepper> makeStepper(const SimulationSpec& spec, const Multibody
         if (spec.max_step) o.maxStep = *spec.max_step;
         if (spec.min_step) o.minStep = *spec.min_step;
         if (spec.step_control == StepControl::Simbody) o.control = MersonStepControl::Simbody;
-        return std::make_unique<OwnMerson>(sys, o);
+        const bool interpolate = spec.rows == RowTiming::Interpolated;
+        return std::make_unique<OwnMerson>(sys, o, interpolate ? lastRow : std::numeric_limits<double>::quiet_NaN());
     }
     std::unique_ptr<Integrator> in;
     switch (spec.integrator) {
@@ -427,7 +451,8 @@ void Simulation::settleDynamically(SettleResult& res)
     try {
         for (long k = 1; !res.settled; ++k) {
             const double t = std::min(spec_.start + k * dt, tEnd);
-            ts->advance(t, false);
+            bool stepped;
+            ts->advance(t, false, stepped);
             const State& st = ts->state();
             const std::string diverged = findDivergence(st);
             if (!diverged.empty()) {
@@ -510,15 +535,15 @@ RunResult Simulation::run(const std::function<void(const Recorder&)>& onRow)
     const auto t0 = std::chrono::steady_clock::now();
     RunResult res;
     const bool everyStep = stepObserver_ || wallTimeLimit_ > 0;  // return after every internal step
-    const auto ts = makeStepper(spec_, system_, state_, everyStep);
+    const double span = spec_.end - spec_.start;
+    const long n = static_cast<long>(std::floor(span / spec_.print_interval * (1 + 1e-12)));
+    const auto ts = makeStepper(spec_, system_, state_, everyStep, spec_.start + n * spec_.print_interval);
     ts->initialize(state_);
     recorder_->record(system_, ts->state());
     res.endTime = ts->state().getTime();
     if (rowObserver_) rowObserver_(ts->state());
     if (onRow) onRow(*recorder_);
 
-    const double span = spec_.end - spec_.start;
-    const long n = static_cast<long>(std::floor(span / spec_.print_interval * (1 + 1e-12)));
     try {
         for (long k = 1; k <= n; ++k) {
             const double tk = spec_.start + k * spec_.print_interval;
@@ -527,8 +552,9 @@ RunResult Simulation::run(const std::function<void(const Recorder&)>& onRow)
                 // look at the clock between steps.
                 bool timedOut = false;
                 for (;;) {
-                    const bool reached = ts->advance(tk, true);
-                    if (stepObserver_) stepObserver_(ts->state());
+                    bool stepped;
+                    const bool reached = ts->advance(tk, true, stepped);
+                    if (stepObserver_ && stepped) stepObserver_(ts->state());
                     if (wallTimeLimit_ > 0 &&
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > wallTimeLimit_) {
                         res.failure = "wall-time limit " + formatNumber(wallTimeLimit_) + " s exceeded at t = " +
@@ -540,7 +566,8 @@ RunResult Simulation::run(const std::function<void(const Recorder&)>& onRow)
                 }
                 if (timedOut) break;
             } else {
-                ts->advance(tk, false);
+                bool stepped;
+                ts->advance(tk, false, stepped);
             }
             const State& s = ts->state();
             std::string diverged = findDivergence(s);

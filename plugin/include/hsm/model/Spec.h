@@ -276,6 +276,8 @@ struct ModelSpec {
 enum class IntegratorKind { RungeKuttaMerson, RungeKuttaMersonSimbody, RungeKuttaFeldberg, RungeKutta3, CPodesBDF, Verlet, SemiExplicitEuler2 };
 /// rk-merson's step-size rule (hsm/sim/MersonStepper.h): a PI controller, or Simbody's own rule.
 enum class StepControl { PI, Simbody };
+/// How the rows' states are made: rk-merson's dense output between its own steps, or a step ending at each row.
+enum class RowTiming { Interpolated, Exact };
 enum class OutputUnits { SI, English };
 enum class ElementKind { Body, Spring, Disc, Facet, Plane, Muscle, LoadCell, Frame };
 
@@ -324,6 +326,7 @@ struct SimulationSpec {
     std::optional<double> min_step;   ///< s
     IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
     std::optional<StepControl> step_control;  ///< rk-merson only; not given: PI
+    std::optional<RowTiming> rows;            ///< Interpolated: rk-merson only; not given: Exact
     double gravity_g = 1.0;           ///< multiples of standard gravity 9.80665 m/s^2
     Vec3d gravity_direction{0, 0, 1}; ///< model frame; +z is down
     OutputUnits units = OutputUnits::SI;
@@ -348,6 +351,7 @@ struct Scenario {
 const char* toString(SpringType t);
 const char* toString(IntegratorKind i);
 const char* toString(StepControl c);
+const char* toString(RowTiming r);
 const char* toString(ElementKind k);
 /// The quantities an element type records (the names <output quantities> and <limit quantity> use).
 const std::vector<std::string>& channelQuantities(ElementKind k);

@@ -110,14 +110,25 @@ public:
     bool step(double tStop);
     /// Steps until the state's time is exactly tStop.
     void stepTo(double tStop);
+    /// Dense output: makes state() the state at t, tPrevious() < t <= time(), the cubic Hermite
+    /// interpolant of the last step's ends (t_A, y_A, f_A) and (t_B, y_B, f_B), θ = (t − t_A)/h:
+    ///     y(t) = (2θ³ − 3θ² + 1) y_A + h (θ³ − 2θ² + θ) f_A + (3θ² − 2θ³) y_B + h (θ³ − θ²) f_B
+    /// (third order, as Simbody's own interpolation), with its prescribed q and u set, projected
+    /// onto the constraints (quaternions normalised) and realised to Acceleration. The integrator's
+    /// own state, y_B, is kept: the next step() starts from it. At t = time() it is the step's end.
+    void interpolate(double t);
 
-    /// The state reached, realised to Velocity at least (Acceleration after initialize()).
+    /// The state reached (after interpolate(), the interpolated one), realised to Acceleration.
     const SimTK::State& state() const { return state_; }
+    /// s: the integrator's time, the end of the last accepted step (of initialize() before any).
+    double time() const { return t_; }
+    /// s: the start of the last accepted step (time() before any).
+    double tPrevious() const { return tA_; }
     int numStepsTaken() const { return stepsTaken_; }
     int numStepsAttempted() const { return stepsAttempted_; }
     int numErrorTestFailures() const { return errorTestFailures_; }
-    /// Realisations to Acceleration this stepper asked for (those a caller made, e.g. a
-    /// recorder at a stop, are reused and not counted), as Integrator::getNumRealizations.
+    /// Realisations to Acceleration this stepper made: the stages, each accepted step's end (the
+    /// next step's f0, which a caller at a stop finds made) and each interpolated state.
     int numRealizations() const { return realizations_; }
     /// Step size the next attempt will try, s.
     double predictedNextStepSize() const { return h_; }
@@ -139,6 +150,9 @@ private:
     double nextStepSize(double err, bool limited, double hTried);
     double simbodyStepSize(double err, bool limited) const;
     double piStepSize(double err, bool limited, double hTried);
+    /// The accepted step's end (state_, realised to Velocity) made the next step's start: realised
+    /// to Acceleration, discrete variables auto-updated, t_, y0_ and f0_ set from it.
+    void finishStep();
     /// Puts the state back at the start of the step (t0, y0_).
     void restore(double t0);
     [[noreturn]] void fail(double t, const std::string& why, bool withWorst, std::shared_ptr<const SimTK::State> trial) const;
@@ -148,10 +162,12 @@ private:
     double consTol_;
     SimTK::State state_;
     double h_ = 0;
+    double t_ = 0, tA_ = 0;      // the integrator's time (of y0_, f0_) and the last step's start (of yA_, fA_)
+    bool atStepEnd_ = false;     // state_ shows y0_ at t_, realised
     double ePrev_ = 0;           // PI: the last accepted unshortened step's error ratio E/a (≥ 1e-4)
     bool lastRejected_ = false;  // PI: the last attempt failed
     int stepsTaken_ = 0, stepsAttempted_ = 0, errorTestFailures_ = 0, realizations_ = 0;
-    std::vector<double> y0_, f0_, f1_, f2_, f3_, f4_, yhat_, y1_, ytmp_, err_, uScale_, zScale_, uTmp_, zTmp_;
+    std::vector<double> y0_, f0_, f1_, f2_, f3_, f4_, yhat_, y1_, ytmp_, err_, uScale_, zScale_, uTmp_, zTmp_, yA_, fA_;
     SimTK::Vector qErr_, uErr_, dqu_, dqw_;
     double norms_[3] = {0, 0, 0};  // the last errorNorm()'s q, u and z terms
 };
