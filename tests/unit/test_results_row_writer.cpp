@@ -5,10 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace {
 
@@ -73,6 +75,32 @@ TEST(ResultsRowWriter, FlushesOnlyAtFinishWhenTheIntervalIsLong)
     const std::string text = viaWriter(sim.recorder(), hsm::OutputUnits::SI, std::chrono::hours(1), &syncs);
     EXPECT_EQ(syncs, 1);
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 51);
+}
+
+TEST(ResultsRowWriter, RowsReachTheFileWithinTheFlushIntervalThoughNoBatchIsFull)
+{
+    // The worker is woken for every kBatch rows, or when flushEvery has passed: a slow run's
+    // rows are not held back until a batch fills.
+    struct Buf : std::stringbuf {
+        std::atomic<int> syncs{0};
+        int sync() override
+        {
+            ++syncs;
+            return std::stringbuf::sync();
+        }
+    } buf;
+    std::ostream out(&buf);
+    hsm::ResultsRowWriter w(out, {hsm::Quantity::Length}, hsm::OutputUnits::SI, std::chrono::milliseconds(20));
+    static_assert(hsm::ResultsRowWriter::kBatch > 2);
+    w.push(0, {1.5});
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    w.push(1, {2.5});  // 50 ms after the last wake: wakes the worker, which writes both and flushes
+    const auto start = std::chrono::steady_clock::now();
+    while (buf.syncs == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(5))
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_GE(buf.syncs.load(), 1) << "no flush before finish()";
+    w.finish();
+    EXPECT_EQ(buf.str(), "0,1.5\n1,2.5\n");
 }
 
 TEST(ResultsRowWriter, RefusesARowAfterFinish)

@@ -9,7 +9,8 @@ namespace hsm {
 
 ResultsRowWriter::ResultsRowWriter(std::ostream& out, std::vector<Quantity> quantities, OutputUnits units,
                                    std::chrono::milliseconds flushEvery)
-    : out_(out), quantities_(std::move(quantities)), units_(units), flushEvery_(flushEvery)
+    : out_(out), quantities_(std::move(quantities)), units_(units), flushEvery_(flushEvery),
+      lastWake_(std::chrono::steady_clock::now())
 {
     worker_ = std::thread([this] { work(); });
 }
@@ -28,7 +29,14 @@ void ResultsRowWriter::push(double time, const std::vector<double>& values)
     row.time = time;
     row.values.assign(values.begin(), values.end());
     queued_.push_back(std::move(row));
-    wake_.notify_one();
+    // Woken for a batch, not for each row: a wake-up is a system call on this thread (2.5 % of an
+    // HCSM run with a row every 0.5 ms), and the worker formats a batch as fast as a row. A slow
+    // run's rows still reach the file within flushEvery.
+    const auto now = std::chrono::steady_clock::now();
+    if (queued_.size() >= kBatch || now - lastWake_ >= flushEvery_) {
+        lastWake_ = now;
+        wake_.notify_one();
+    }
 }
 
 void ResultsRowWriter::finish()

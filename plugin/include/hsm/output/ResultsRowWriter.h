@@ -19,8 +19,9 @@ namespace hsm {
 /// Number formatting and file writes were a fifth of an HCSM run's wall time on one thread
 /// (docs/performance.md); on a second core they overlap with the integration.
 ///
-/// The worker flushes `out` whenever `flushEvery` of wall time has passed since its last flush,
-/// so a run that crashes leaves nearly all of its rows in the file. finish() writes every row
+/// The worker is woken for every kBatch rows, or for the rows pushed when `flushEvery` of wall time
+/// has passed since it was last woken, and it flushes `out` whenever `flushEvery` has passed since
+/// its last flush, so a run that crashes leaves nearly all of its rows in the file. finish() writes every row
 /// pushed, flushes and joins the worker; until it returns, only the worker touches `out`, so the
 /// caller checks `out`'s state after it. `out` must not have exceptions enabled (a write error
 /// is left in its state, as with a direct write). The destructor calls finish().
@@ -38,6 +39,8 @@ public:
     /// Writes what is queued, flushes `out` and stops the worker. Idempotent.
     void finish();
 
+    static constexpr std::size_t kBatch = 16;
+
 private:
     struct Row {
         double time = 0;
@@ -54,6 +57,7 @@ private:
     std::vector<Row> queued_;  // pushed, not yet taken by the worker
     std::vector<Row> spare_;   // rows the worker has written, for push() to reuse
     bool closing_ = false;
+    std::chrono::steady_clock::time_point lastWake_;  // push() last woke the worker
     std::thread worker_;
 };
 
