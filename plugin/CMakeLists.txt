@@ -70,7 +70,7 @@ endif()
 set_source_files_properties(src/output/HtmlReport.cpp PROPERTIES
   COMPILE_DEFINITIONS "HSM_REPORT_TEMPLATE_BUILD_PATH=\"${HSM_REPORT_TEMPLATE}\"")
 
-add_executable(hsm_cli cli/hsm.cpp cli/Progress.cpp cli/CriteriaCommand.cpp cli/ImportCommand.cpp cli/ReportCommand.cpp
+add_executable(hsm_cli cli/hsm.cpp cli/HeapPages.cpp cli/Progress.cpp cli/CriteriaCommand.cpp cli/ImportCommand.cpp cli/ReportCommand.cpp
   cli/LiveView.cpp cli/RunFolder.cpp cli/SweepCommand.cpp)
 target_link_libraries(hsm_cli PRIVATE hsm CLI11::CLI11)
 target_compile_options(hsm_cli PRIVATE -Wall -Wextra)

@@ -3,6 +3,7 @@
 #include "CriteriaCommand.h"
 #include "ImportCommand.h"
 #include "LiveView.h"
+#include "HeapPages.h"
 #include "Progress.h"
 #include "ReportCommand.h"
 #include "RunFolder.h"
@@ -317,6 +318,7 @@ int segmentCommand(const std::string& file, const SegmentOptions& o)
 
 int main(int argc, char** argv)
 {
+    if (!std::getenv("HSM_NO_HUGEPAGES")) hsm::cli::adviseHugePagesForTheHeap(std::size_t{32} << 20);
     CLI::App app{"hsm " HSM_VERSION_STRING " - the Head-Spine Model on Simbody: run, check and describe scenarios."};
     app.require_subcommand(1);
     app.set_version_flag("--version", HSM_VERSION_STRING);
