@@ -26,7 +26,7 @@
     </frame>
     <weld name="T1 on its mount" body="T1" frame="T1 mount"/>
   </environment>
-  <simulation end="0.299" print_interval="0.0005" initial_state="../../models/hcsm-settled.xml">
+  <simulation end="0.299" print_interval="0.0005" rows="interpolated" initial_state="../../models/hcsm-settled.xml">
     <settle max_time="6"/>
     <gravity g="1"/>
     <!-- the volunteers' mean +- 1 SD, drawn over these channels in the run report (hsm run --report) -->

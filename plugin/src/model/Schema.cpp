@@ -380,7 +380,7 @@ std::vector<ElementDef> makeSchema()
            "scenarios, docs/performance.md); simbody, Simbody's own rule, with which rk-merson takes exactly the "
            "steps of rk-merson-simbody. Only with integrator rk-merson."},
           {"rows", K::Choice, "", OPT, "exact", R::Any, "exact|interpolated",
-           "How the output rows are made (docs/theory.md §15). exact: a step ends at every print time, so each "
+           "How the output rows are made (docs/theory.md §15, Interpolated rows). exact: a step ends at every print time, so each "
            "row carries only the integrator's error. interpolated: rk-merson takes the steps its accuracy "
            "allows and each row is the state at the print time interpolated between two steps (cubic "
            "Hermite, then prescribed, projected and realised): faster when the print interval is shorter "
