@@ -116,6 +116,7 @@ void BM_HcsmNbdlRun(benchmark::State& st)
     hsm::Scenario sc = scenario();
     sc.simulation.print_interval = st.range(0) * 1e-6;
     const bool weldMobilizer = st.range(1) != 0;
+    sc.simulation.rows = st.range(2) != 0 ? hsm::RowTiming::Interpolated : hsm::RowTiming::Exact;
     const double simulated = sc.simulation.end - sc.simulation.start;
     hsm::RunResult last;
     double wall = 0, cpu = 0;
@@ -150,8 +151,8 @@ void BM_HcsmNbdlRun(benchmark::State& st)
     st.counters["peak_rss_MiB"] = peakRssMiB();
 }
 BENCHMARK(BM_HcsmNbdlRun)
-    ->ArgNames({"print_us", "weld_mobilizer"})
-    ->ArgsProduct({{500, 10000, 299000}, {1, 0}})
+    ->ArgNames({"print_us", "weld_mobilizer", "interpolated"})
+    ->ArgsProduct({{500, 10000, 299000}, {1, 0}, {1, 0}})
     ->Unit(benchmark::kMillisecond);
 
 void BM_HcsmSettle(benchmark::State& st)
