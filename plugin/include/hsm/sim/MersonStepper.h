@@ -118,7 +118,8 @@ public:
     /// own state, y_B, is kept: the next step() starts from it. At t = time() it is the step's end.
     void interpolate(double t);
 
-    /// The state reached (after interpolate(), the interpolated one), realised to Acceleration.
+    /// The state reached (after interpolate(), the interpolated one), realised to Acceleration;
+    /// after a Failure, the last accepted step's end realised to Velocity.
     const SimTK::State& state() const { return state_; }
     /// s: the integrator's time, the end of the last accepted step (of initialize() before any).
     double time() const { return t_; }
