@@ -35,6 +35,20 @@ struct SliderBlock {
     }
 };
 
+// A torque-free asymmetric free body (principal moments 1, 2, 3 kg m^2) spinning at w (Ground).
+struct SpinningBody {
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter{system};
+    MobilizedBody::Free body;
+    State state;
+    explicit SpinningBody(const Vec3& w)
+        : body(matter.Ground(), Transform(), Body::Rigid(MassProperties(1, Vec3(0), Inertia(1, 2, 3))), Transform())
+    {
+        state = system.realizeTopology();
+        body.setUToFitAngularVelocity(state, w);
+    }
+};
+
 // 2 kg and 800 N/m: x(t) = x0 cos(w t), w = 20 rad/s.
 struct Oscillator : SliderBlock {
     Oscillator() : SliderBlock(2, 800, 0) {}
@@ -200,14 +214,9 @@ TEST(MersonStepper, InterpolatedStateOfAFreeBodyIsProjected)
     // Between two unit quaternions the interpolant is not of unit length; the row is projected
     // (normalised) as a step's end is, whenever it is off by more than the constraint tolerance
     // (0.1 x accuracy).
-    MultibodySystem system;
-    SimbodyMatterSubsystem matter(system);
-    MobilizedBody::Free body(matter.Ground(), Transform(), Body::Rigid(MassProperties(1, Vec3(0), Inertia(1, 2, 3))),
-                             Transform());
-    State s = system.realizeTopology();
-    body.setUToFitAngularVelocity(s, Vec3(30, 2, 10));
-    hsm::MersonStepper m(system, accuracy(1e-4));
-    m.initialize(s);
+    SpinningBody b(Vec3(30, 2, 10));
+    hsm::MersonStepper m(b.system, accuracy(1e-4));
+    m.initialize(b.state);
     m.step(1);
     m.step(1);
     const double tA = m.tPrevious(), tB = m.time();
@@ -242,12 +251,10 @@ TEST(MersonStepper, FreeBodyKeepsItsQuaternionAndItsAngularMomentum)
 {
     // A torque-free asymmetric body spinning about a tilted axis: |quaternion| stays 1 (projectQ),
     // and the angular momentum in Ground is conserved to the accuracy.
-    MultibodySystem system;
-    SimbodyMatterSubsystem matter(system);
-    MobilizedBody::Free body(matter.Ground(), Transform(), Body::Rigid(MassProperties(1, Vec3(0), Inertia(1, 2, 3))),
-                             Transform());
-    State s = system.realizeTopology();
-    body.setUToFitAngularVelocity(s, Vec3(3, 0.2, 1));
+    SpinningBody b(Vec3(3, 0.2, 1));
+    MultibodySystem& system = b.system;
+    SimbodyMatterSubsystem& matter = b.matter;
+    State& s = b.state;
     system.realize(s, Stage::Velocity);
     const Vec3 L0 = matter.calcSystemCentralMomentum(s)[0];
     hsm::MersonStepper m(system, accuracy(1e-8));

@@ -80,16 +80,8 @@ void MersonStepper::prescribeAndRealizeVelocity(State& s) const
     system_.realize(s, Stage::Velocity);
 }
 
-void MersonStepper::initialize(const State& initial)
+void MersonStepper::prescribeAndProject(const ProjectOptions& opt)
 {
-    state_ = initial;
-    // As Simbody's Integrator::initialize: projected even when already within the tolerance, with
-    // full Newton, and not confined to the neighbourhood. A state that is within the tolerance but
-    // not exactly on the constraints (one read from a settled-state file) then starts both
-    // integrators from the same point, and they take the same steps.
-    ProjectOptions opt(consTol_);
-    opt.setOption(ProjectOptions::ForceProjection);
-    opt.setOption(ProjectOptions::ForceFullNewton);
     ProjectResults res;
     Vector noErrorEstimate;
     system_.realize(state_, Stage::Time);
@@ -100,6 +92,19 @@ void MersonStepper::initialize(const State& initial)
     system_.realize(state_, Stage::Velocity);
     res.clear();
     system_.projectU(state_, noErrorEstimate, opt, res);
+}
+
+void MersonStepper::initialize(const State& initial)
+{
+    state_ = initial;
+    // As Simbody's Integrator::initialize: projected even when already within the tolerance, with
+    // full Newton, and not confined to the neighbourhood. A state that is within the tolerance but
+    // not exactly on the constraints (one read from a settled-state file) then starts both
+    // integrators from the same point, and they take the same steps.
+    ProjectOptions opt(consTol_);
+    opt.setOption(ProjectOptions::ForceProjection);
+    opt.setOption(ProjectOptions::ForceFullNewton);
+    prescribeAndProject(opt);
     const int n = state_.getNY();
     for (auto* v : {&y0_, &f0_, &f1_, &f2_, &f3_, &f4_, &yhat_, &y1_, &ytmp_, &err_, &yA_, &fA_}) v->assign(n, 0.0);
     finishStep();
@@ -249,16 +254,7 @@ void MersonStepper::interpolate(double t)
     // Made consistent as a step's end is: prescribed, projected (quaternions normalised).
     ProjectOptions opt(consTol_);
     opt.setOption(ProjectOptions::LocalOnly);
-    ProjectResults res;
-    Vector noErrorEstimate;
-    system_.realize(state_, Stage::Time);
-    system_.prescribeQ(state_);
-    system_.realize(state_, Stage::Position);
-    system_.projectQ(state_, noErrorEstimate, opt, res);
-    system_.prescribeU(state_);
-    system_.realize(state_, Stage::Velocity);
-    res.clear();
-    system_.projectU(state_, noErrorEstimate, opt, res);
+    prescribeAndProject(opt);
     system_.realize(state_, Stage::Acceleration);
     ++realizations_;
 }

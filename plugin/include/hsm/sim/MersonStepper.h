@@ -136,6 +136,9 @@ public:
 
 private:
     void prescribeAndRealizeVelocity(SimTK::State& s) const;
+    /// Sets state_'s prescribed q and u and projects q and u onto the constraints (no error
+    /// estimate), leaving it realised to Velocity.
+    void prescribeAndProject(const SimTK::ProjectOptions& opt);
     /// Sets time and y, realises to Acceleration and copies ydot to `f`.
     void evaluate(double t, const std::vector<double>& y, std::vector<double>& f);
     /// Projects the state (time t1, y1 set, q and u prescribed, realised to Velocity) onto the
