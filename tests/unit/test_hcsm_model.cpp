@@ -1,5 +1,6 @@
 // The Head-Cervical Spine Model database (models/hcsm*.xml): what it holds, that every value
-// says where it comes from, and that it settles under 1 G with T1 fixed (spec 6.3).
+// says where it comes from (and every file and docs section it cites exists), and that it settles
+// under 1 G with T1 fixed (spec 6.3).
 
 #include <hsm/hsm.h>
 
@@ -7,9 +8,12 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -89,6 +93,65 @@ TEST(HcsmModel, EveryValueCarriesItsSource)
         }
         EXPECT_GT(checked, 70) << file;
     }
+}
+
+// Every file and docs anchor a source names exists: a `source` that cites docs/models.md#facets
+// must lead a reader to that section, and one that cites models/sources/x.csv to that table.
+TEST(HcsmModel, EveryReferenceInTheSourcesResolves)
+{
+    const std::string root = std::string(HSM_SOURCE_DIR) + "/";
+    const auto slurp = [](const std::string& path) {
+        std::ifstream in(path);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    };
+    // A Markdown file's anchors: its <a id="..."> and its headings' GitHub slugs.
+    const auto anchors = [&](const std::string& text) {
+        std::set<std::string> a;
+        const std::regex id("<a id=\"([^\"]+)\">");
+        for (auto it = std::sregex_iterator(text.begin(), text.end(), id); it != std::sregex_iterator(); ++it)
+            a.insert((*it)[1]);
+        std::istringstream lines(text);
+        std::string line;
+        while (std::getline(lines, line)) {
+            if (line.empty() || line[0] != '#') continue;
+            std::string slug;
+            for (char c : line.substr(line.find_first_not_of('#')))
+                if (std::isalnum(static_cast<unsigned char>(c))) slug += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+                else if (c == ' ' || c == '-') slug += '-';
+            a.insert(slug.substr(slug.find_first_not_of('-')));
+        }
+        return a;
+    };
+    const std::regex fileRef("((?:docs|models/sources)/[A-Za-z0-9_./-]*[A-Za-z0-9_])(#[a-z0-9-]+)?");
+    std::map<std::string, std::set<std::string>> docAnchors;
+    int refs = 0, anchored = 0;
+    for (const char* file : {"hcsm-base.xml", "hcsm.xml", "hcsm-hill.xml"}) {
+        tinyxml2::XMLDocument doc;
+        ASSERT_EQ(doc.LoadFile((kModels + file).c_str()), tinyxml2::XML_SUCCESS) << file;
+        std::vector<const tinyxml2::XMLElement*> todo{doc.RootElement()};
+        while (!todo.empty()) {
+            const tinyxml2::XMLElement* e = todo.back();
+            todo.pop_back();
+            for (const auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
+            const char* src = e->Attribute("source");
+            if (!src) continue;
+            const std::string s = src;
+            for (auto it = std::sregex_iterator(s.begin(), s.end(), fileRef); it != std::sregex_iterator(); ++it) {
+                const std::string path = (*it)[1], anchor = (*it)[2];
+                ++refs;
+                EXPECT_TRUE(std::ifstream(root + path).good()) << file << ":" << e->GetLineNum() << ": no file " << path;
+                if (anchor.empty()) continue;
+                ++anchored;
+                if (!docAnchors.count(path)) docAnchors[path] = anchors(slurp(root + path));
+                EXPECT_TRUE(docAnchors[path].count(anchor.substr(1)))
+                    << file << ":" << e->GetLineNum() << ": " << path << " has no anchor " << anchor;
+            }
+        }
+    }
+    EXPECT_GT(refs, 300);
+    EXPECT_GT(anchored, 300);
 }
 
 TEST(HcsmModel, HillVariantHasTheSameAnatomyAndHyoidsConstants)
