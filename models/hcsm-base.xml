@@ -9,628 +9,628 @@
 <hsm version="1">
   <model name="HCSM" source="HYOID 1.2 geometry with literature tissue data; docs/models.md">
     <body name="Head" mass="4.3" inertia="0.02073 0.022605 0.015" position="-0.015393 0 -0.54784" source="HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT): skull mass, centre of mass and inertia (axes converted to x fwd, y right, z down)">
-      <node name="disc_c1" position="-0.0171819 0 0.0615047"/>
-      <node name="alar_r" position="-0.0169852 0.012 0.0590124"/>
-      <node name="alar_l" position="-0.0169852 -0.012 0.0590124"/>
-      <node name="basion" position="-0.0136797 0 0.0552609"/>
-      <node name="clivus" position="-0.0173525 0 0.0509585"/>
-      <node name="foramen_ant" position="-0.00969209 0 0.0555757"/>
-      <node name="opisthion" position="-0.0485711 0 0.0525063"/>
-      <node name="cap01_r" position="-0.0169852 0.026 0.0590124"/>
-      <node name="cap01_l" position="-0.0169852 -0.026 0.0590124"/>
-      <node name="occipital_condyles" position="-0.0173 0 0.063"/>
-      <node name="geniohyoid_r2" position="0.0518 0.0016 0.1303"/>
-      <node name="geniohyoid_l2" position="0.0518 -0.0016 0.1303"/>
-      <node name="mylohyoid_ant_r2" position="0.0406 0.0158 0.1226"/>
-      <node name="mylohyoid_ant_l2" position="0.0406 -0.0158 0.1226"/>
-      <node name="mylohyoid_post_r2" position="0.024 0.0291 0.1019"/>
-      <node name="mylohyoid_post_l2" position="0.024 -0.0291 0.1019"/>
-      <node name="stylohyoid_med_r1" position="-0.0055 0.0376 0.065"/>
-      <node name="stylohyoid_med_l1" position="-0.0055 -0.0376 0.065"/>
-      <node name="stylohyoid_lat_r1" position="-0.006 0.0376 0.0638"/>
-      <node name="stylohyoid_lat_l1" position="-0.006 -0.0376 0.0638"/>
-      <node name="cleid_mast_r2" position="-0.0224 0.0643 0.05607"/>
-      <node name="cleid_mast_l2" position="-0.0224 -0.0643 0.05607"/>
-      <node name="cleid_occ_r2" position="-0.0523 0.0664 0.04"/>
-      <node name="cleid_occ_l2" position="-0.0523 -0.0664 0.04"/>
-      <node name="digastric_ant_r1" position="0.013 0.0173 0.1273"/>
-      <node name="digastric_ant_l1" position="0.013 -0.0173 0.1273"/>
-      <node name="digastric_post_r1" position="-0.0234 0.0477 0.0596"/>
-      <node name="digastric_post_l1" position="-0.0234 -0.0477 0.0596"/>
-      <node name="long_cap_sklc4_r5" position="-0.0075 0.0036 0.04704"/>
-      <node name="long_cap_sklc4_l5" position="-0.0075 -0.0036 0.04704"/>
-      <node name="longissi_cap_sklc6_r2" position="-0.0517 0.055 0.0579"/>
-      <node name="longissi_cap_sklc6_l2" position="-0.0517 -0.055 0.0579"/>
-      <node name="obl_cap_sup_r2" position="-0.06488 0.03818 0.05369"/>
-      <node name="obl_cap_sup_l2" position="-0.06488 -0.03818 0.05369"/>
-      <node name="rectcap_post_maj_r2" position="-0.0777 0.023 0.054"/>
-      <node name="rectcap_post_maj_l2" position="-0.0777 -0.023 0.054"/>
-      <node name="rectcap_post_min_r2" position="-0.084 0.0145 0.054"/>
-      <node name="rectcap_post_min_l2" position="-0.084 -0.0145 0.054"/>
-      <node name="semi_cap_sklc5_r2" position="-0.09171 0.018 0.043"/>
-      <node name="semi_cap_sklc5_l2" position="-0.09171 -0.018 0.043"/>
-      <node name="semi_cap_sklthx_r2" position="-0.09401 0.0111 0.043"/>
-      <node name="semi_cap_sklthx_l2" position="-0.09401 -0.0111 0.043"/>
-      <node name="splen_cap_sklc6_r2" position="-0.07894 0.044 0.04382"/>
-      <node name="splen_cap_sklc6_l2" position="-0.07894 -0.044 0.04382"/>
-      <node name="splen_cap_sklthx_r2" position="-0.05746 0.05423 0.052"/>
-      <node name="splen_cap_sklthx_l2" position="-0.05746 -0.05423 0.052"/>
-      <node name="stern_mast_r2" position="-0.0224 0.0643 0.05607"/>
-      <node name="stern_mast_l2" position="-0.0224 -0.0643 0.05607"/>
-      <node name="trap_cl_r2" position="-0.09761 0.01324 0.03696"/>
-      <node name="trap_cl_l2" position="-0.09761 -0.01324 0.03696"/>
-      <node name="chin" position="0.0588 0 0.1463"/>
+      <node name="disc_c1" position="-0.0171819 0 0.0615047" source="endplate centre of disc Head-C1: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="alar_r" position="-0.0169852 0.012 0.0590124" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="alar_l" position="-0.0169852 -0.012 0.0590124" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="basion" position="-0.0136797 0 0.0552609" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="clivus" position="-0.0173525 0 0.0509585" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="foramen_ant" position="-0.00969209 0 0.0555757" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="opisthion" position="-0.0485711 0 0.0525063" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="cap01_r" position="-0.0169852 0.026 0.0590124" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="cap01_l" position="-0.0169852 -0.026 0.0590124" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="occipital_condyles" position="-0.0173 0 0.063" source="the atlanto-occipital joint centre aux1jnt of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (the upper-neck load cell's point)"/>
+      <node name="geniohyoid_r2" position="0.0518 0.0016 0.1303" source="path point 2 of Geniohyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="geniohyoid_l2" position="0.0518 -0.0016 0.1303" source="path point 2 of Geniohyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="mylohyoid_ant_r2" position="0.0406 0.0158 0.1226" source="path point 2 of Mylohyoid_Ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="mylohyoid_ant_l2" position="0.0406 -0.0158 0.1226" source="path point 2 of Mylohyoid_Ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="mylohyoid_post_r2" position="0.024 0.0291 0.1019" source="path point 2 of Mylohyoid_Post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="mylohyoid_post_l2" position="0.024 -0.0291 0.1019" source="path point 2 of Mylohyoid_Post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stylohyoid_med_r1" position="-0.0055 0.0376 0.065" source="path point 1 of Stylohyoid_Med in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stylohyoid_med_l1" position="-0.0055 -0.0376 0.065" source="path point 1 of Stylohyoid_Med in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stylohyoid_lat_r1" position="-0.006 0.0376 0.0638" source="path point 1 of Stylohyoid_Lat in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stylohyoid_lat_l1" position="-0.006 -0.0376 0.0638" source="path point 1 of Stylohyoid_Lat in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="cleid_mast_r2" position="-0.0224 0.0643 0.05607" source="path point 2 of cleid_mast in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="cleid_mast_l2" position="-0.0224 -0.0643 0.05607" source="path point 2 of cleid_mast in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="cleid_occ_r2" position="-0.0523 0.0664 0.04" source="path point 2 of cleid_occ in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="cleid_occ_l2" position="-0.0523 -0.0664 0.04" source="path point 2 of cleid_occ in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="digastric_ant_r1" position="0.013 0.0173 0.1273" source="path point 1 of digastric_ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="digastric_ant_l1" position="0.013 -0.0173 0.1273" source="path point 1 of digastric_ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="digastric_post_r1" position="-0.0234 0.0477 0.0596" source="path point 1 of digastric_post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="digastric_post_l1" position="-0.0234 -0.0477 0.0596" source="path point 1 of digastric_post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_cap_sklc4_r5" position="-0.0075 0.0036 0.04704" source="path point 5 of long_cap_sklc4 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_cap_sklc4_l5" position="-0.0075 -0.0036 0.04704" source="path point 5 of long_cap_sklc4 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_r2" position="-0.0517 0.055 0.0579" source="path point 2 of longissi_cap_sklc6 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_l2" position="-0.0517 -0.055 0.0579" source="path point 2 of longissi_cap_sklc6 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="obl_cap_sup_r2" position="-0.06488 0.03818 0.05369" source="path point 2 of obl_cap_sup in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="obl_cap_sup_l2" position="-0.06488 -0.03818 0.05369" source="path point 2 of obl_cap_sup in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="rectcap_post_maj_r2" position="-0.0777 0.023 0.054" source="path point 2 of rectcap_post_maj in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="rectcap_post_maj_l2" position="-0.0777 -0.023 0.054" source="path point 2 of rectcap_post_maj in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="rectcap_post_min_r2" position="-0.084 0.0145 0.054" source="path point 2 of rectcap_post_min in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="rectcap_post_min_l2" position="-0.084 -0.0145 0.054" source="path point 2 of rectcap_post_min in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_r2" position="-0.09171 0.018 0.043" source="path point 2 of semi_cap_sklc5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_l2" position="-0.09171 -0.018 0.043" source="path point 2 of semi_cap_sklc5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_r2" position="-0.09401 0.0111 0.043" source="path point 2 of semi_cap_sklthx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_l2" position="-0.09401 -0.0111 0.043" source="path point 2 of semi_cap_sklthx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_r2" position="-0.07894 0.044 0.04382" source="path point 2 of splen_cap_sklc6 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_l2" position="-0.07894 -0.044 0.04382" source="path point 2 of splen_cap_sklc6 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_r2" position="-0.05746 0.05423 0.052" source="path point 2 of splen_cap_sklthx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_l2" position="-0.05746 -0.05423 0.052" source="path point 2 of splen_cap_sklthx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stern_mast_r2" position="-0.0224 0.0643 0.05607" source="path point 2 of stern_mast in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stern_mast_l2" position="-0.0224 -0.0643 0.05607" source="path point 2 of stern_mast in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="trap_cl_r2" position="-0.09761 0.01324 0.03696" source="path point 2 of trap_cl in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="trap_cl_l2" position="-0.09761 -0.01324 0.03696" source="path point 2 of trap_cl in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="chin" position="0.0588 0 0.1463" source="the skin under the chin, estimated: 7 mm ahead of and 16 mm below the geniohyoid's insertion (HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT)), for the symphysis below the genial tubercles and about 7 mm of soft tissue; docs/models.md#chin-chest"/>
     </body>
     <body name="C1" mass="0.1521423469243666" inertia="0.000118303 9.83347e-05 0.000210147" position="-0.044843 0 -0.47182" source="mass: de Leva 1996 (J Biomech 29:1223) head+neck 6.94 % of a 78 kg male less the head, in the proportions of HYOID's cerv1 segment (x 0.3256); centre of mass: HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); inertia of an elliptic neck slice (semi-axes 50 x 55 mm, 16 mm thick) of that mass, docs/models.md#bodies">
-      <node name="disc_c2_r" position="0.0113305 0.017 -0.00311784"/>
-      <node name="disc_c2_l" position="0.0113305 -0.017 -0.00311784"/>
-      <node name="disc_head" position="0.0120319 0 -0.0115247"/>
-      <node name="ant_arch_inf" position="0.0223415 0 -0.00302676"/>
-      <node name="ant_arch_sup" position="0.0227708 0 -0.0110152"/>
-      <node name="post_arch_inf" position="-0.0225937 0 -0.00544186"/>
-      <node name="post_arch_sup" position="-0.0221643 0 -0.0134303"/>
-      <node name="transverse_mid" position="0.00558066 0 -0.00793337"/>
-      <node name="ant_arch_inner" position="0.0180626 0 -0.00726251"/>
-      <node name="facet_c2_r1" position="0.0110868 0.0297419 0.00141702"/>
-      <node name="facet_c2_r2" position="0.000191145 0.0113986 -0.00585463"/>
-      <node name="facet_c2_r3" position="0.022699 0.0113986 -0.00464491"/>
-      <node name="facet_c2_l1" position="0.0110868 -0.0297419 0.00141702"/>
-      <node name="facet_c2_l2" position="0.022699 -0.0113986 -0.00464491"/>
-      <node name="facet_c2_l3" position="0.000191145 -0.0113986 -0.00585463"/>
-      <node name="cap01_r" position="0.0118352 0.026 -0.00903241"/>
-      <node name="cap12_r" position="0.0114647 0.024 -0.00561424"/>
-      <node name="cap01_l" position="0.0118352 -0.026 -0.00903241"/>
-      <node name="cap12_l" position="0.0114647 -0.024 -0.00561424"/>
-      <node name="geniohyoid_r1" position="0.0404122 0.00569877 0.0557033"/>
-      <node name="geniohyoid_l1" position="0.0404122 -0.00569877 0.0557033"/>
-      <node name="mylohyoid_ant_r1" position="0.06605 -0.0031 0.05858"/>
-      <node name="mylohyoid_ant_l1" position="0.06605 0.0031 0.05858"/>
-      <node name="mylohyoid_post_r1" position="0.04405 0.0031 0.05778"/>
-      <node name="mylohyoid_post_l1" position="0.04405 -0.0031 0.05778"/>
-      <node name="stylohyoid_med_r2" position="0.0317217 0.0166965 0.0469907"/>
-      <node name="stylohyoid_med_l2" position="0.0317217 -0.0166965 0.0469907"/>
-      <node name="stylohyoid_lat_r2" position="0.0328101 0.0158965 0.0516184"/>
-      <node name="stylohyoid_lat_l2" position="0.0328101 -0.0158965 0.0516184"/>
-      <node name="cleid_mast_r1_via_c1" position="0.0116375 0.0632457 0"/>
-      <node name="cleid_mast_l1_via_c1" position="0.0116375 -0.0632457 0"/>
-      <node name="cleid_occ_r1_via_c1" position="-0.00891917 0.0642269 0"/>
-      <node name="cleid_occ_l1_via_c1" position="-0.00891917 -0.0642269 0"/>
-      <node name="digastric_ant_r2" position="0.04169 0.0057 0.05948"/>
-      <node name="digastric_ant_l2" position="0.04169 -0.0057 0.05948"/>
-      <node name="digastric_post_r1_via_c1" position="0.0137292 0.0409763 0"/>
-      <node name="digastric_post_l1_via_c1" position="0.0137292 -0.0409763 0"/>
-      <node name="long_cap_sklc4_r4" position="0.02698 0.01159 -0.00119"/>
-      <node name="long_cap_sklc4_l4" position="0.02698 -0.01159 -0.00119"/>
-      <node name="long_col_c1c5_r4" position="0.02605 0.0062 -0.00292"/>
-      <node name="long_col_c1c5_l4" position="0.02605 -0.0062 -0.00292"/>
-      <node name="long_col_c1thx_r8" position="0.02705 0.0031 -0.00292"/>
-      <node name="long_col_c1thx_l8" position="0.02705 -0.0031 -0.00292"/>
-      <node name="longissi_cap_sklc6_r1_via_c1" position="-0.0205806 0.0495654 0"/>
-      <node name="longissi_cap_sklc6_l1_via_c1" position="-0.0205806 -0.0495654 0"/>
-      <node name="obl_cap_inf_r2" position="-0.00124 0.03791 -0.00159"/>
-      <node name="obl_cap_inf_l2" position="-0.00124 -0.03791 -0.00159"/>
-      <node name="obl_cap_sup_r1" position="0.00385 0.042 -0.00195"/>
-      <node name="obl_cap_sup_l1" position="0.00385 -0.042 -0.00195"/>
-      <node name="rectcap_post_maj_r1_via_c1" position="-0.0408231 0.0135792 0"/>
-      <node name="rectcap_post_maj_l1_via_c1" position="-0.0408231 -0.0135792 0"/>
-      <node name="rectcap_post_min_r1" position="-0.03113 0.0061 0.001"/>
-      <node name="rectcap_post_min_l1" position="-0.03113 -0.0061 0.001"/>
-      <node name="semi_cap_sklc5_r1_via_c1" position="-0.0437867 0.019974 0"/>
-      <node name="semi_cap_sklc5_l1_via_c1" position="-0.0437867 -0.019974 0"/>
-      <node name="semi_cap_sklthx_r1_via_c1" position="-0.0583421 0.017211 0"/>
-      <node name="semi_cap_sklthx_l1_via_c1" position="-0.0583421 -0.017211 0"/>
-      <node name="splen_cap_sklc6_r1_via_c1" position="-0.0509647 0.0313395 0"/>
-      <node name="splen_cap_sklc6_l1_via_c1" position="-0.0509647 -0.0313395 0"/>
-      <node name="splen_cap_sklthx_r1_via_c1" position="-0.0327563 0.0463831 0"/>
-      <node name="splen_cap_sklthx_l1_via_c1" position="-0.0327563 -0.0463831 0"/>
-      <node name="stern_mast_r1_via_c1" position="0.0115384 0.0576811 0"/>
-      <node name="stern_mast_l1_via_c1" position="0.0115384 -0.0576811 0"/>
-      <node name="trap_cl_r1_via_c1" position="-0.0465811 0.0385929 0"/>
-      <node name="trap_cl_l1_via_c1" position="-0.0465811 -0.0385929 0"/>
+      <node name="disc_c2_r" position="0.0113305 0.017 -0.00311784" source="endplate centre of disc C1-C2 R: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="disc_c2_l" position="0.0113305 -0.017 -0.00311784" source="endplate centre of disc C1-C2 L: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="disc_head" position="0.0120319 0 -0.0115247" source="endplate centre of disc Head-C1: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="ant_arch_inf" position="0.0223415 0 -0.00302676" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="ant_arch_sup" position="0.0227708 0 -0.0110152" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="post_arch_inf" position="-0.0225937 0 -0.00544186" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="post_arch_sup" position="-0.0221643 0 -0.0134303" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="transverse_mid" position="0.00558066 0 -0.00793337" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="ant_arch_inner" position="0.0180626 0 -0.00726251" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c2_r1" position="0.0110868 0.0297419 0.00141702" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c2_r2" position="0.000191145 0.0113986 -0.00585463" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c2_r3" position="0.022699 0.0113986 -0.00464491" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c2_l1" position="0.0110868 -0.0297419 0.00141702" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c2_l2" position="0.022699 -0.0113986 -0.00464491" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c2_l3" position="0.000191145 -0.0113986 -0.00585463" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="cap01_r" position="0.0118352 0.026 -0.00903241" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="cap12_r" position="0.0114647 0.024 -0.00561424" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="cap01_l" position="0.0118352 -0.026 -0.00903241" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="cap12_l" position="0.0114647 -0.024 -0.00561424" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="geniohyoid_r1" position="0.0404122 0.00569877 0.0557033" source="path point 1 of Geniohyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="geniohyoid_l1" position="0.0404122 -0.00569877 0.0557033" source="path point 1 of Geniohyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="mylohyoid_ant_r1" position="0.06605 -0.0031 0.05858" source="path point 1 of Mylohyoid_Ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="mylohyoid_ant_l1" position="0.06605 0.0031 0.05858" source="path point 1 of Mylohyoid_Ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="mylohyoid_post_r1" position="0.04405 0.0031 0.05778" source="path point 1 of Mylohyoid_Post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="mylohyoid_post_l1" position="0.04405 -0.0031 0.05778" source="path point 1 of Mylohyoid_Post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stylohyoid_med_r2" position="0.0317217 0.0166965 0.0469907" source="path point 2 of Stylohyoid_Med in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stylohyoid_med_l2" position="0.0317217 -0.0166965 0.0469907" source="path point 2 of Stylohyoid_Med in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stylohyoid_lat_r2" position="0.0328101 0.0158965 0.0516184" source="path point 2 of Stylohyoid_Lat in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stylohyoid_lat_l2" position="0.0328101 -0.0158965 0.0516184" source="path point 2 of Stylohyoid_Lat in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="cleid_mast_r1_via_c1" position="0.0116375 0.0632457 0" source="crossing node: where the straight path from T1/cleid_mast_r1 to Head/cleid_mast_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="cleid_mast_l1_via_c1" position="0.0116375 -0.0632457 0" source="crossing node: where the straight path from T1/cleid_mast_l1 to Head/cleid_mast_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="cleid_occ_r1_via_c1" position="-0.00891917 0.0642269 0" source="crossing node: where the straight path from T1/cleid_occ_r1 to Head/cleid_occ_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="cleid_occ_l1_via_c1" position="-0.00891917 -0.0642269 0" source="crossing node: where the straight path from T1/cleid_occ_l1 to Head/cleid_occ_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="digastric_ant_r2" position="0.04169 0.0057 0.05948" source="path point 2 of digastric_ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="digastric_ant_l2" position="0.04169 -0.0057 0.05948" source="path point 2 of digastric_ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="digastric_post_r1_via_c1" position="0.0137292 0.0409763 0" source="crossing node: where the straight path from Head/digastric_post_r1 to C3/digastric_post_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="digastric_post_l1_via_c1" position="0.0137292 -0.0409763 0" source="crossing node: where the straight path from Head/digastric_post_l1 to C3/digastric_post_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="long_cap_sklc4_r4" position="0.02698 0.01159 -0.00119" source="path point 4 of long_cap_sklc4 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_cap_sklc4_l4" position="0.02698 -0.01159 -0.00119" source="path point 4 of long_cap_sklc4 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1c5_r4" position="0.02605 0.0062 -0.00292" source="path point 4 of long_col_c1c5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1c5_l4" position="0.02605 -0.0062 -0.00292" source="path point 4 of long_col_c1c5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_r8" position="0.02705 0.0031 -0.00292" source="path point 8 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_l8" position="0.02705 -0.0031 -0.00292" source="path point 8 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_r1_via_c1" position="-0.0205806 0.0495654 0" source="crossing node: where the straight path from C6/longissi_cap_sklc6_r1 to Head/longissi_cap_sklc6_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_l1_via_c1" position="-0.0205806 -0.0495654 0" source="crossing node: where the straight path from C6/longissi_cap_sklc6_l1 to Head/longissi_cap_sklc6_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="obl_cap_inf_r2" position="-0.00124 0.03791 -0.00159" source="path point 2 of obl_cap_inf in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="obl_cap_inf_l2" position="-0.00124 -0.03791 -0.00159" source="path point 2 of obl_cap_inf in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="obl_cap_sup_r1" position="0.00385 0.042 -0.00195" source="path point 1 of obl_cap_sup in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="obl_cap_sup_l1" position="0.00385 -0.042 -0.00195" source="path point 1 of obl_cap_sup in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="rectcap_post_maj_r1_via_c1" position="-0.0408231 0.0135792 0" source="crossing node: where the straight path from C2/rectcap_post_maj_r1 to Head/rectcap_post_maj_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="rectcap_post_maj_l1_via_c1" position="-0.0408231 -0.0135792 0" source="crossing node: where the straight path from C2/rectcap_post_maj_l1 to Head/rectcap_post_maj_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="rectcap_post_min_r1" position="-0.03113 0.0061 0.001" source="path point 1 of rectcap_post_min in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="rectcap_post_min_l1" position="-0.03113 -0.0061 0.001" source="path point 1 of rectcap_post_min in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_r1_via_c1" position="-0.0437867 0.019974 0" source="crossing node: where the straight path from C5/semi_cap_sklc5_r1 to Head/semi_cap_sklc5_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_l1_via_c1" position="-0.0437867 -0.019974 0" source="crossing node: where the straight path from C5/semi_cap_sklc5_l1 to Head/semi_cap_sklc5_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_r1_via_c1" position="-0.0583421 0.017211 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_r1 to Head/semi_cap_sklthx_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_l1_via_c1" position="-0.0583421 -0.017211 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_l1 to Head/semi_cap_sklthx_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_r1_via_c1" position="-0.0509647 0.0313395 0" source="crossing node: where the straight path from C6/splen_cap_sklc6_r1 to Head/splen_cap_sklc6_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_l1_via_c1" position="-0.0509647 -0.0313395 0" source="crossing node: where the straight path from C6/splen_cap_sklc6_l1 to Head/splen_cap_sklc6_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_r1_via_c1" position="-0.0327563 0.0463831 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_r1 to Head/splen_cap_sklthx_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_l1_via_c1" position="-0.0327563 -0.0463831 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_l1 to Head/splen_cap_sklthx_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="stern_mast_r1_via_c1" position="0.0115384 0.0576811 0" source="crossing node: where the straight path from T1/stern_mast_r1 to Head/stern_mast_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="stern_mast_l1_via_c1" position="0.0115384 -0.0576811 0" source="crossing node: where the straight path from T1/stern_mast_l1 to Head/stern_mast_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="trap_cl_r1_via_c1" position="-0.0465811 0.0385929 0" source="crossing node: where the straight path from T1/trap_cl_r1 to Head/trap_cl_r2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
+      <node name="trap_cl_l1_via_c1" position="-0.0465811 -0.0385929 0" source="crossing node: where the straight path from T1/trap_cl_l1 to Head/trap_cl_l2 crosses the centre-of-mass level of C1; docs/models.md#muscles"/>
     </body>
     <body name="C2" mass="0.19130770365829858" inertia="0.000148758 0.000123649 0.000264244" position="-0.041483 0 -0.45806" source="mass: de Leva 1996 (J Biomech 29:1223) head+neck 6.94 % of a 78 kg male less the head, in the proportions of HYOID's cerv2 segment (x 0.3256); centre of mass: HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); inertia of an elliptic neck slice (semi-axes 50 x 55 mm, 16 mm thick) of that mass, docs/models.md#bodies">
-      <node name="disc_c3" position="0.0065265 0 0.0148821"/>
-      <node name="disc_c1_r" position="0.0078095 0.017 -0.0138822"/>
-      <node name="disc_c1_l" position="0.0078095 -0.017 -0.0138822"/>
-      <node name="all_c3" position="0.0146049 0 0.013227"/>
-      <node name="pll_c3" position="-0.00138036 0 0.0125408"/>
-      <node name="lf_c3" position="-0.0153353 0 0.0111911"/>
-      <node name="isl_c3" position="-0.0252832 0 0.0097631"/>
-      <node name="facet_c3_r1" position="-0.0117897 0.0267317 0.0153949"/>
-      <node name="facet_c3_r2" position="-0.0120625 0.016348 0.019737"/>
-      <node name="facet_c3_r3" position="-0.00496569 0.018751 0.011334"/>
-      <node name="cl_c3_r" position="-0.00708453 0.024464 0.0125031"/>
-      <node name="facet_c3_l1" position="-0.0117897 -0.0267317 0.0153949"/>
-      <node name="facet_c3_l2" position="-0.0120625 -0.016348 0.019737"/>
-      <node name="facet_c3_l3" position="-0.00496569 -0.018751 0.011334"/>
-      <node name="cl_c3_l" position="-0.00708453 -0.024464 0.0125031"/>
-      <node name="dens_tip" position="0.00853403 0 -0.0273627"/>
-      <node name="tectorial" position="-0.00104798 0 0.00479794"/>
-      <node name="body_ant" position="0.0153418 0 -0.00496506"/>
-      <node name="lamina_sup" position="-0.0223888 0 -0.0109987"/>
-      <node name="dens_axis" position="0.00821201 0 -0.0213714"/>
-      <node name="facet_c1_r1" position="0.00757547 0.0287158 -0.00952796"/>
-      <node name="facet_c1_r2" position="-0.00332015 0.0103725 -0.0167996"/>
-      <node name="facet_c1_r3" position="0.0191877 0.0103725 -0.0155899"/>
-      <node name="facet_c1_l1" position="0.00757547 -0.0287158 -0.00952796"/>
-      <node name="facet_c1_l2" position="0.0191877 -0.0103725 -0.0155899"/>
-      <node name="facet_c1_l3" position="-0.00332015 -0.0103725 -0.0167996"/>
-      <node name="cap12_r" position="0.00767532 0.024 -0.0113858"/>
-      <node name="cap12_l" position="0.00767532 -0.024 -0.0113858"/>
-      <node name="cleid_mast_r1_via_c2" position="0.0114417 0.0625185 0"/>
-      <node name="cleid_mast_l1_via_c2" position="0.0114417 -0.0625185 0"/>
-      <node name="cleid_occ_r1_via_c2" position="-0.00695745 0.0633967 0"/>
-      <node name="cleid_occ_l1_via_c2" position="-0.00695745 -0.0633967 0"/>
-      <node name="digastric_post_r1_via_c2" position="0.0168044 0.0353418 0"/>
-      <node name="digastric_post_l1_via_c2" position="0.0168044 -0.0353418 0"/>
-      <node name="levator_scap_r2" position="-0.01086 0.02121 -0.00135"/>
-      <node name="levator_scap_l2" position="-0.01086 -0.02121 -0.00135"/>
-      <node name="long_cap_sklc4_r3" position="0.0182 0.01477 -0.00239"/>
-      <node name="long_cap_sklc4_l3" position="0.0182 -0.01477 -0.00239"/>
-      <node name="long_col_c1c5_r3" position="0.01839 0.01365 0.00431"/>
-      <node name="long_col_c1c5_l3" position="0.01839 -0.01365 0.00431"/>
-      <node name="long_col_c1thx_r7" position="0.02222 0.00356 -0.00383"/>
-      <node name="long_col_c1thx_l7" position="0.02222 -0.00356 -0.00383"/>
-      <node name="longissi_cap_sklc6_r1_via_c2" position="-0.0226728 0.0454384 0"/>
-      <node name="longissi_cap_sklc6_l1_via_c2" position="-0.0226728 -0.0454384 0"/>
-      <node name="obl_cap_inf_r1" position="-0.03537 0.00547 0.01237"/>
-      <node name="obl_cap_inf_l1" position="-0.03537 -0.00547 0.01237"/>
-      <node name="rectcap_post_maj_r1" position="-0.03537 0.0024 0.01237"/>
-      <node name="rectcap_post_maj_l1" position="-0.03537 -0.0024 0.01237"/>
-      <node name="semi_cap_sklc5_r1_via_c2" position="-0.0394486 0.0207966 0"/>
-      <node name="semi_cap_sklc5_l1_via_c2" position="-0.0394486 -0.0207966 0"/>
-      <node name="semi_cap_sklthx_r1_via_c2" position="-0.059111 0.0197575 0"/>
-      <node name="semi_cap_sklthx_l1_via_c2" position="-0.059111 -0.0197575 0"/>
-      <node name="splen_cap_sklc6_r1_via_c2" position="-0.0549549 0.0259293 0"/>
-      <node name="splen_cap_sklc6_l1_via_c2" position="-0.0549549 -0.0259293 0"/>
-      <node name="splen_cap_sklthx_r1_via_c2" position="-0.0388352 0.041888 0"/>
-      <node name="splen_cap_sklthx_l1_via_c2" position="-0.0388352 -0.041888 0"/>
-      <node name="stern_mast_r1_via_c2" position="0.0112742 0.0531158 0"/>
-      <node name="stern_mast_l1_via_c2" position="0.0112742 -0.0531158 0"/>
-      <node name="trap_cl_r1_via_c2" position="-0.0423393 0.0475241 0"/>
-      <node name="trap_cl_l1_via_c2" position="-0.0423393 -0.0475241 0"/>
+      <node name="disc_c3" position="0.0065265 0 0.0148821" source="endplate centre of disc C2-C3: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="disc_c1_r" position="0.0078095 0.017 -0.0138822" source="endplate centre of disc C1-C2 R: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="disc_c1_l" position="0.0078095 -0.017 -0.0138822" source="endplate centre of disc C1-C2 L: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="all_c3" position="0.0146049 0 0.013227" source="attachment of the ALL C2-C3: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c3" position="-0.00138036 0 0.0125408" source="attachment of the PLL C2-C3: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c3" position="-0.0153353 0 0.0111911" source="attachment of the LF C2-C3: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c3" position="-0.0252832 0 0.0097631" source="attachment of the ISL C2-C3: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c3_r1" position="-0.0117897 0.0267317 0.0153949" source="corner of facet C2-C3 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c3_r2" position="-0.0120625 0.016348 0.019737" source="corner of facet C2-C3 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c3_r3" position="-0.00496569 0.018751 0.011334" source="corner of facet C2-C3 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c3_r" position="-0.00708453 0.024464 0.0125031" source="attachment of the CL C2-C3 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c3_l1" position="-0.0117897 -0.0267317 0.0153949" source="corner of facet C2-C3 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c3_l2" position="-0.0120625 -0.016348 0.019737" source="corner of facet C2-C3 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c3_l3" position="-0.00496569 -0.018751 0.011334" source="corner of facet C2-C3 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c3_l" position="-0.00708453 -0.024464 0.0125031" source="attachment of the CL C2-C3 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="dens_tip" position="0.00853403 0 -0.0273627" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="tectorial" position="-0.00104798 0 0.00479794" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="body_ant" position="0.0153418 0 -0.00496506" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="lamina_sup" position="-0.0223888 0 -0.0109987" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="dens_axis" position="0.00821201 0 -0.0213714" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c1_r1" position="0.00757547 0.0287158 -0.00952796" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c1_r2" position="-0.00332015 0.0103725 -0.0167996" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c1_r3" position="0.0191877 0.0103725 -0.0155899" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c1_l1" position="0.00757547 -0.0287158 -0.00952796" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c1_l2" position="0.0191877 -0.0103725 -0.0155899" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="facet_c1_l3" position="-0.00332015 -0.0103725 -0.0167996" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="cap12_r" position="0.00767532 0.024 -0.0113858" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="cap12_l" position="0.00767532 -0.024 -0.0113858" source="upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and atlanto-axial joints of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#upper-cervical"/>
+      <node name="cleid_mast_r1_via_c2" position="0.0114417 0.0625185 0" source="crossing node: where the straight path from T1/cleid_mast_r1 to Head/cleid_mast_r2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="cleid_mast_l1_via_c2" position="0.0114417 -0.0625185 0" source="crossing node: where the straight path from T1/cleid_mast_l1 to Head/cleid_mast_l2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="cleid_occ_r1_via_c2" position="-0.00695745 0.0633967 0" source="crossing node: where the straight path from T1/cleid_occ_r1 to Head/cleid_occ_r2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="cleid_occ_l1_via_c2" position="-0.00695745 -0.0633967 0" source="crossing node: where the straight path from T1/cleid_occ_l1 to Head/cleid_occ_l2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="digastric_post_r1_via_c2" position="0.0168044 0.0353418 0" source="crossing node: where the straight path from Head/digastric_post_r1 to C3/digastric_post_r2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="digastric_post_l1_via_c2" position="0.0168044 -0.0353418 0" source="crossing node: where the straight path from Head/digastric_post_l1 to C3/digastric_post_l2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="levator_scap_r2" position="-0.01086 0.02121 -0.00135" source="path point 2 of levator_scap in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="levator_scap_l2" position="-0.01086 -0.02121 -0.00135" source="path point 2 of levator_scap in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_cap_sklc4_r3" position="0.0182 0.01477 -0.00239" source="path point 3 of long_cap_sklc4 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_cap_sklc4_l3" position="0.0182 -0.01477 -0.00239" source="path point 3 of long_cap_sklc4 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1c5_r3" position="0.01839 0.01365 0.00431" source="path point 3 of long_col_c1c5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1c5_l3" position="0.01839 -0.01365 0.00431" source="path point 3 of long_col_c1c5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_r7" position="0.02222 0.00356 -0.00383" source="path point 7 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_l7" position="0.02222 -0.00356 -0.00383" source="path point 7 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_r1_via_c2" position="-0.0226728 0.0454384 0" source="crossing node: where the straight path from C6/longissi_cap_sklc6_r1 to Head/longissi_cap_sklc6_r2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_l1_via_c2" position="-0.0226728 -0.0454384 0" source="crossing node: where the straight path from C6/longissi_cap_sklc6_l1 to Head/longissi_cap_sklc6_l2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="obl_cap_inf_r1" position="-0.03537 0.00547 0.01237" source="path point 1 of obl_cap_inf in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="obl_cap_inf_l1" position="-0.03537 -0.00547 0.01237" source="path point 1 of obl_cap_inf in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="rectcap_post_maj_r1" position="-0.03537 0.0024 0.01237" source="path point 1 of rectcap_post_maj in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="rectcap_post_maj_l1" position="-0.03537 -0.0024 0.01237" source="path point 1 of rectcap_post_maj in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_r1_via_c2" position="-0.0394486 0.0207966 0" source="crossing node: where the straight path from C5/semi_cap_sklc5_r1 to Head/semi_cap_sklc5_r2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_l1_via_c2" position="-0.0394486 -0.0207966 0" source="crossing node: where the straight path from C5/semi_cap_sklc5_l1 to Head/semi_cap_sklc5_l2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_r1_via_c2" position="-0.059111 0.0197575 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_r1 to Head/semi_cap_sklthx_r2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_l1_via_c2" position="-0.059111 -0.0197575 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_l1 to Head/semi_cap_sklthx_l2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_r1_via_c2" position="-0.0549549 0.0259293 0" source="crossing node: where the straight path from C6/splen_cap_sklc6_r1 to Head/splen_cap_sklc6_r2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_l1_via_c2" position="-0.0549549 -0.0259293 0" source="crossing node: where the straight path from C6/splen_cap_sklc6_l1 to Head/splen_cap_sklc6_l2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_r1_via_c2" position="-0.0388352 0.041888 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_r1 to Head/splen_cap_sklthx_r2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_l1_via_c2" position="-0.0388352 -0.041888 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_l1 to Head/splen_cap_sklthx_l2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="stern_mast_r1_via_c2" position="0.0112742 0.0531158 0" source="crossing node: where the straight path from T1/stern_mast_r1 to Head/stern_mast_r2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="stern_mast_l1_via_c2" position="0.0112742 -0.0531158 0" source="crossing node: where the straight path from T1/stern_mast_l1 to Head/stern_mast_l2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="trap_cl_r1_via_c2" position="-0.0423393 0.0475241 0" source="crossing node: where the straight path from T1/trap_cl_r1 to Head/trap_cl_r2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
+      <node name="trap_cl_l1_via_c2" position="-0.0423393 -0.0475241 0" source="crossing node: where the straight path from T1/trap_cl_l1 to Head/trap_cl_l2 crosses the centre-of-mass level of C2; docs/models.md#muscles"/>
     </body>
     <body name="C3" mass="0.1367021582150819" inertia="0.000106297 8.83552e-05 0.00018882" position="-0.041103 0 -0.44297" source="mass: de Leva 1996 (J Biomech 29:1223) head+neck 6.94 % of a 78 kg male less the head, in the proportions of HYOID's cerv3 segment (x 0.3256); centre of mass: HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); inertia of an elliptic neck slice (semi-axes 50 x 55 mm, 16 mm thick) of that mass, docs/models.md#bodies">
-      <node name="disc_c4" position="0.0057078 0 0.0138787"/>
-      <node name="disc_c2" position="0.0059535 0 0.00428793"/>
-      <node name="all_c4" position="0.0138527 0 0.0125897"/>
-      <node name="pll_c4" position="-0.0020854 0 0.0111832"/>
-      <node name="lf_c4" position="-0.0159653 0 0.0092053"/>
-      <node name="isl_c4" position="-0.0258386 0 0.00733005"/>
-      <node name="facet_c4_r1" position="-0.0116629 0.0271584 0.0135378"/>
-      <node name="facet_c4_r2" position="-0.0139681 0.0168092 0.0173233"/>
-      <node name="facet_c4_r3" position="-0.00548511 0.0183991 0.0100941"/>
-      <node name="cl_c4_r" position="-0.0073581 0.0243538 0.0110832"/>
-      <node name="facet_c4_l1" position="-0.0116629 -0.0271584 0.0135378"/>
-      <node name="facet_c4_l2" position="-0.0139681 -0.0168092 0.0173233"/>
-      <node name="facet_c4_l3" position="-0.00548511 -0.0183991 0.0100941"/>
-      <node name="cl_c4_l" position="-0.0073581 -0.0243538 0.0110832"/>
-      <node name="all_c2" position="0.0138604 0 0.00662919"/>
-      <node name="pll_c2" position="-0.00212491 0 0.00594298"/>
-      <node name="lf_c2" position="-0.0161442 0 0.00609186"/>
-      <node name="isl_c2" position="-0.0261779 0 0.00666206"/>
-      <node name="facet_c2_r1" position="-0.01112 0.0271215 0.00130293"/>
-      <node name="facet_c2_r2" position="-0.0113927 0.0167378 0.00564508"/>
-      <node name="facet_c2_r3" position="-0.00429593 0.0191408 -0.00275798"/>
-      <node name="cl_c2_r" position="-0.0114576 0.0231462 0.00438222"/>
-      <node name="facet_c2_l1" position="-0.01112 -0.0271215 0.00130293"/>
-      <node name="facet_c2_l2" position="-0.0113927 -0.0167378 0.00564508"/>
-      <node name="facet_c2_l3" position="-0.00429593 -0.0191408 -0.00275798"/>
-      <node name="cl_c2_l" position="-0.0114576 -0.0231462 0.00438222"/>
-      <node name="omo_hyoid_r1" position="0.05292 0.0132 0.021"/>
-      <node name="omo_hyoid_l1" position="0.05292 -0.0132 0.021"/>
-      <node name="sternothyroid_r1" position="0.0412201 0.0133 0.05026"/>
-      <node name="sternothyroid_l1" position="0.0412201 -0.0133 0.05026"/>
-      <node name="sterno_hyoid_r1" position="0.05822 0.00629 0.03024"/>
-      <node name="sterno_hyoid_l1" position="0.05822 -0.00629 0.03024"/>
-      <node name="cleid_mast_r1_via_c3" position="0.0145316 0.0617211 0"/>
-      <node name="cleid_mast_l1_via_c3" position="0.0145316 -0.0617211 0"/>
-      <node name="cleid_occ_r1_via_c3" position="-0.00150135 0.0624863 0"/>
-      <node name="cleid_occ_l1_via_c3" position="-0.00150135 -0.0624863 0"/>
-      <node name="digastric_post_r2" position="0.02401 0.0287 0.00113"/>
-      <node name="digastric_post_l2" position="0.02401 -0.0287 0.00113"/>
-      <node name="levator_scap_r1_via_c3" position="-0.0211301 0.0302153 0"/>
-      <node name="levator_scap_l1_via_c3" position="-0.0211301 -0.0302153 0"/>
-      <node name="long_cap_sklc4_r2" position="0.01277 0.01897 -0.00299"/>
-      <node name="long_cap_sklc4_l2" position="0.01277 -0.01897 -0.00299"/>
-      <node name="long_col_c1c5_r2_via_c3" position="0.0144111 0.0165968 0"/>
-      <node name="long_col_c1c5_l2_via_c3" position="0.0144111 -0.0165968 0"/>
-      <node name="long_col_c1thx_r6" position="0.02292 0.00368 0.00107"/>
-      <node name="long_col_c1thx_l6" position="0.02292 -0.00368 0.00107"/>
-      <node name="longissi_cap_sklc6_r1_via_c3" position="-0.0216625 0.0409126 0"/>
-      <node name="longissi_cap_sklc6_l1_via_c3" position="-0.0216625 -0.0409126 0"/>
-      <node name="scalenus_med_r2" position="-0.00822 0.02119 -0.00271"/>
-      <node name="scalenus_med_l2" position="-0.00822 -0.02119 -0.00271"/>
-      <node name="semi_cap_sklc5_r1_via_c3" position="-0.0313864 0.0216987 0"/>
-      <node name="semi_cap_sklc5_l1_via_c3" position="-0.0313864 -0.0216987 0"/>
-      <node name="semi_cap_sklthx_r1_via_c3" position="-0.0566494 0.0225502 0"/>
-      <node name="semi_cap_sklthx_l1_via_c3" position="-0.0566494 -0.0225502 0"/>
-      <node name="semi_cerv_c3thx_r2" position="-0.03984 0.0024 0.01032"/>
-      <node name="semi_cerv_c3thx_l2" position="-0.03984 -0.0024 0.01032"/>
-      <node name="splen_cap_sklc6_r1_via_c3" position="-0.056026 0.0199962 0"/>
-      <node name="splen_cap_sklc6_l1_via_c3" position="-0.056026 -0.0199962 0"/>
-      <node name="splen_cap_sklthx_r1_via_c3" position="-0.0421969 0.0369584 0"/>
-      <node name="splen_cap_sklthx_l1_via_c3" position="-0.0421969 -0.0369584 0"/>
-      <node name="splen_cerv_c3thx_r2" position="-0.00707 0.02365 -0.00295"/>
-      <node name="splen_cerv_c3thx_l2" position="-0.00707 -0.02365 -0.00295"/>
-      <node name="stern_mast_r1_via_c3" position="0.0142892 0.0481093 0"/>
-      <node name="stern_mast_l1_via_c3" position="0.0142892 -0.0481093 0"/>
-      <node name="trap_cl_r1_via_c3" position="-0.0343827 0.0573187 0"/>
-      <node name="trap_cl_l1_via_c3" position="-0.0343827 -0.0573187 0"/>
-      <node name="multifidus_c4c2_r_via_c3" position="-0.0225611 0.00550021 0"/>
-      <node name="multifidus_c5c2_r_via_c3" position="-0.0242261 0.00325248 0"/>
-      <node name="multifidus_c6c2_r_via_c3" position="-0.0249019 0.0023007 0"/>
-      <node name="multifidus_c4c2_l_via_c3" position="-0.0225611 -0.00550021 0"/>
-      <node name="multifidus_c5c2_l_via_c3" position="-0.0242261 -0.00325248 0"/>
-      <node name="multifidus_c6c2_l_via_c3" position="-0.0249019 -0.0023007 0"/>
+      <node name="disc_c4" position="0.0057078 0 0.0138787" source="endplate centre of disc C3-C4: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="disc_c2" position="0.0059535 0 0.00428793" source="endplate centre of disc C2-C3: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="all_c4" position="0.0138527 0 0.0125897" source="attachment of the ALL C3-C4: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c4" position="-0.0020854 0 0.0111832" source="attachment of the PLL C3-C4: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c4" position="-0.0159653 0 0.0092053" source="attachment of the LF C3-C4: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c4" position="-0.0258386 0 0.00733005" source="attachment of the ISL C3-C4: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c4_r1" position="-0.0116629 0.0271584 0.0135378" source="corner of facet C3-C4 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c4_r2" position="-0.0139681 0.0168092 0.0173233" source="corner of facet C3-C4 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c4_r3" position="-0.00548511 0.0183991 0.0100941" source="corner of facet C3-C4 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c4_r" position="-0.0073581 0.0243538 0.0110832" source="attachment of the CL C3-C4 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c4_l1" position="-0.0116629 -0.0271584 0.0135378" source="corner of facet C3-C4 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c4_l2" position="-0.0139681 -0.0168092 0.0173233" source="corner of facet C3-C4 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c4_l3" position="-0.00548511 -0.0183991 0.0100941" source="corner of facet C3-C4 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c4_l" position="-0.0073581 -0.0243538 0.0110832" source="attachment of the CL C3-C4 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="all_c2" position="0.0138604 0 0.00662919" source="attachment of the ALL C2-C3: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c2" position="-0.00212491 0 0.00594298" source="attachment of the PLL C2-C3: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c2" position="-0.0161442 0 0.00609186" source="attachment of the LF C2-C3: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c2" position="-0.0261779 0 0.00666206" source="attachment of the ISL C2-C3: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c2_r1" position="-0.01112 0.0271215 0.00130293" source="corner of facet C2-C3 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c2_r2" position="-0.0113927 0.0167378 0.00564508" source="corner of facet C2-C3 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c2_r3" position="-0.00429593 0.0191408 -0.00275798" source="corner of facet C2-C3 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c2_r" position="-0.0114576 0.0231462 0.00438222" source="attachment of the CL C2-C3 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c2_l1" position="-0.01112 -0.0271215 0.00130293" source="corner of facet C2-C3 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c2_l2" position="-0.0113927 -0.0167378 0.00564508" source="corner of facet C2-C3 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c2_l3" position="-0.00429593 -0.0191408 -0.00275798" source="corner of facet C2-C3 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c2_l" position="-0.0114576 -0.0231462 0.00438222" source="attachment of the CL C2-C3 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="omo_hyoid_r1" position="0.05292 0.0132 0.021" source="path point 1 of Omo_hyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="omo_hyoid_l1" position="0.05292 -0.0132 0.021" source="path point 1 of Omo_hyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="sternothyroid_r1" position="0.0412201 0.0133 0.05026" source="path point 1 of SternoThyroid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="sternothyroid_l1" position="0.0412201 -0.0133 0.05026" source="path point 1 of SternoThyroid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="sterno_hyoid_r1" position="0.05822 0.00629 0.03024" source="path point 1 of Sterno_hyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="sterno_hyoid_l1" position="0.05822 -0.00629 0.03024" source="path point 1 of Sterno_hyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="cleid_mast_r1_via_c3" position="0.0145316 0.0617211 0" source="crossing node: where the straight path from T1/cleid_mast_r1 to Head/cleid_mast_r2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="cleid_mast_l1_via_c3" position="0.0145316 -0.0617211 0" source="crossing node: where the straight path from T1/cleid_mast_l1 to Head/cleid_mast_l2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="cleid_occ_r1_via_c3" position="-0.00150135 0.0624863 0" source="crossing node: where the straight path from T1/cleid_occ_r1 to Head/cleid_occ_r2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="cleid_occ_l1_via_c3" position="-0.00150135 -0.0624863 0" source="crossing node: where the straight path from T1/cleid_occ_l1 to Head/cleid_occ_l2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="digastric_post_r2" position="0.02401 0.0287 0.00113" source="path point 2 of digastric_post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="digastric_post_l2" position="0.02401 -0.0287 0.00113" source="path point 2 of digastric_post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="levator_scap_r1_via_c3" position="-0.0211301 0.0302153 0" source="crossing node: where the straight path from T1/levator_scap_r1 to C2/levator_scap_r2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="levator_scap_l1_via_c3" position="-0.0211301 -0.0302153 0" source="crossing node: where the straight path from T1/levator_scap_l1 to C2/levator_scap_l2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="long_cap_sklc4_r2" position="0.01277 0.01897 -0.00299" source="path point 2 of long_cap_sklc4 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_cap_sklc4_l2" position="0.01277 -0.01897 -0.00299" source="path point 2 of long_cap_sklc4 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1c5_r2_via_c3" position="0.0144111 0.0165968 0" source="crossing node: where the straight path from C4/long_col_c1c5_r2 to C2/long_col_c1c5_r3 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="long_col_c1c5_l2_via_c3" position="0.0144111 -0.0165968 0" source="crossing node: where the straight path from C4/long_col_c1c5_l2 to C2/long_col_c1c5_l3 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_r6" position="0.02292 0.00368 0.00107" source="path point 6 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_l6" position="0.02292 -0.00368 0.00107" source="path point 6 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_r1_via_c3" position="-0.0216625 0.0409126 0" source="crossing node: where the straight path from C6/longissi_cap_sklc6_r1 to Head/longissi_cap_sklc6_r2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_l1_via_c3" position="-0.0216625 -0.0409126 0" source="crossing node: where the straight path from C6/longissi_cap_sklc6_l1 to Head/longissi_cap_sklc6_l2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="scalenus_med_r2" position="-0.00822 0.02119 -0.00271" source="path point 2 of scalenus_med in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_med_l2" position="-0.00822 -0.02119 -0.00271" source="path point 2 of scalenus_med in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_r1_via_c3" position="-0.0313864 0.0216987 0" source="crossing node: where the straight path from C5/semi_cap_sklc5_r1 to Head/semi_cap_sklc5_r2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_l1_via_c3" position="-0.0313864 -0.0216987 0" source="crossing node: where the straight path from C5/semi_cap_sklc5_l1 to Head/semi_cap_sklc5_l2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_r1_via_c3" position="-0.0566494 0.0225502 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_r1 to Head/semi_cap_sklthx_r2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_l1_via_c3" position="-0.0566494 -0.0225502 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_l1 to Head/semi_cap_sklthx_l2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_r2" position="-0.03984 0.0024 0.01032" source="path point 2 of semi_cerv_c3thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_l2" position="-0.03984 -0.0024 0.01032" source="path point 2 of semi_cerv_c3thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_r1_via_c3" position="-0.056026 0.0199962 0" source="crossing node: where the straight path from C6/splen_cap_sklc6_r1 to Head/splen_cap_sklc6_r2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_l1_via_c3" position="-0.056026 -0.0199962 0" source="crossing node: where the straight path from C6/splen_cap_sklc6_l1 to Head/splen_cap_sklc6_l2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_r1_via_c3" position="-0.0421969 0.0369584 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_r1 to Head/splen_cap_sklthx_r2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_l1_via_c3" position="-0.0421969 -0.0369584 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_l1 to Head/splen_cap_sklthx_l2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_r2" position="-0.00707 0.02365 -0.00295" source="path point 2 of splen_cerv_c3thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_l2" position="-0.00707 -0.02365 -0.00295" source="path point 2 of splen_cerv_c3thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stern_mast_r1_via_c3" position="0.0142892 0.0481093 0" source="crossing node: where the straight path from T1/stern_mast_r1 to Head/stern_mast_r2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="stern_mast_l1_via_c3" position="0.0142892 -0.0481093 0" source="crossing node: where the straight path from T1/stern_mast_l1 to Head/stern_mast_l2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="trap_cl_r1_via_c3" position="-0.0343827 0.0573187 0" source="crossing node: where the straight path from T1/trap_cl_r1 to Head/trap_cl_r2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="trap_cl_l1_via_c3" position="-0.0343827 -0.0573187 0" source="crossing node: where the straight path from T1/trap_cl_l1 to Head/trap_cl_l2 crosses the centre-of-mass level of C3; docs/models.md#muscles"/>
+      <node name="multifidus_c4c2_r_via_c3" position="-0.0225611 0.00550021 0" source="crossing node: where the straight path from C4/cl_c3_r to C2/isl_c3 crosses the centre-of-mass level of C3; docs/models.md#multifidus"/>
+      <node name="multifidus_c5c2_r_via_c3" position="-0.0242261 0.00325248 0" source="crossing node: where the straight path from C5/cl_c4_r to C2/isl_c3 crosses the centre-of-mass level of C3; docs/models.md#multifidus"/>
+      <node name="multifidus_c6c2_r_via_c3" position="-0.0249019 0.0023007 0" source="crossing node: where the straight path from C6/cl_c5_r to C2/isl_c3 crosses the centre-of-mass level of C3; docs/models.md#multifidus"/>
+      <node name="multifidus_c4c2_l_via_c3" position="-0.0225611 -0.00550021 0" source="crossing node: where the straight path from C4/cl_c3_l to C2/isl_c3 crosses the centre-of-mass level of C3; docs/models.md#multifidus"/>
+      <node name="multifidus_c5c2_l_via_c3" position="-0.0242261 -0.00325248 0" source="crossing node: where the straight path from C5/cl_c4_l to C2/isl_c3 crosses the centre-of-mass level of C3; docs/models.md#multifidus"/>
+      <node name="multifidus_c6c2_l_via_c3" position="-0.0249019 -0.0023007 0" source="crossing node: where the straight path from C6/cl_c5_l to C2/isl_c3 crosses the centre-of-mass level of C3; docs/models.md#multifidus"/>
     </body>
     <body name="C4" mass="0.13783192813652223" inertia="0.000107176 8.90854e-05 0.00019038" position="-0.043213 0 -0.42717" source="mass: de Leva 1996 (J Biomech 29:1223) head+neck 6.94 % of a 78 kg male less the head, in the proportions of HYOID's cerv4 segment (x 0.3256); centre of mass: HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); inertia of an elliptic neck slice (semi-axes 50 x 55 mm, 16 mm thick) of that mass, docs/models.md#bodies">
-      <node name="disc_c5" position="0.00565409 0 0.0161949"/>
-      <node name="disc_c3" position="0.0074222 0 0.00256129"/>
-      <node name="all_c5" position="0.0138624 0 0.015405"/>
-      <node name="pll_c5" position="-0.00196026 0 0.0130292"/>
-      <node name="lf_c5" position="-0.0156937 0 0.0102088"/>
-      <node name="isl_c5" position="-0.0254344 0 0.00773502"/>
-      <node name="facet_c5_r1" position="-0.0101595 0.0275196 0.0149364"/>
-      <node name="facet_c5_r2" position="-0.0151628 0.0178657 0.0178555"/>
-      <node name="facet_c5_r3" position="-0.00557689 0.017678 0.0119541"/>
-      <node name="cl_c5_r" position="-0.00689393 0.0239544 0.0128186"/>
-      <node name="facet_c5_l1" position="-0.0101595 -0.0275196 0.0149364"/>
-      <node name="facet_c5_l2" position="-0.0151628 -0.0178657 0.0178555"/>
-      <node name="facet_c5_l3" position="-0.00557689 -0.017678 0.0119541"/>
-      <node name="cl_c5_l" position="-0.00689393 -0.0239544 0.0128186"/>
-      <node name="all_c3" position="0.0152154 0 0.00525684"/>
-      <node name="pll_c3" position="-0.000722652 0 0.00385025"/>
-      <node name="lf_c3" position="-0.0147344 0 0.00336658"/>
-      <node name="isl_c3" position="-0.0247836 0 0.00348359"/>
-      <node name="facet_c3_r1" position="-0.0086128 0.0273695 -0.0011126"/>
-      <node name="facet_c3_r2" position="-0.010918 0.0170203 0.00267287"/>
-      <node name="facet_c3_r3" position="-0.00243499 0.0186102 -0.0045563"/>
-      <node name="cl_c3_r" position="-0.0103359 0.0234351 0.00156979"/>
-      <node name="facet_c3_l1" position="-0.0086128 -0.0273695 -0.0011126"/>
-      <node name="facet_c3_l2" position="-0.010918 -0.0170203 0.00267287"/>
-      <node name="facet_c3_l3" position="-0.00243499 -0.0186102 -0.0045563"/>
-      <node name="cl_c3_l" position="-0.0103359 -0.0234351 0.00156979"/>
-      <node name="cleid_mast_r1_via_c4" position="0.0202748 0.0608861 0"/>
-      <node name="cleid_mast_l1_via_c4" position="0.0202748 -0.0608861 0"/>
-      <node name="cleid_occ_r1_via_c4" position="0.00671935 0.0615331 0"/>
-      <node name="cleid_occ_l1_via_c4" position="0.00671935 -0.0615331 0"/>
-      <node name="levator_scap_r1_via_c4" position="-0.0285251 0.0388701 0"/>
-      <node name="levator_scap_l1_via_c4" position="-0.0285251 -0.0388701 0"/>
-      <node name="long_cap_sklc4_r1" position="0.00682 0.0242 -0.00494"/>
-      <node name="long_cap_sklc4_l1" position="0.00682 -0.0242 -0.00494"/>
-      <node name="long_col_c1c5_r2" position="0.01151 0.0207 -0.00079"/>
-      <node name="long_col_c1c5_l2" position="0.01151 -0.0207 -0.00079"/>
-      <node name="long_col_c1thx_r5" position="0.02235 0.00379 0.00339"/>
-      <node name="long_col_c1thx_l5" position="0.02235 -0.00379 0.00339"/>
-      <node name="longissi_cap_sklc6_r1_via_c4" position="-0.0180968 0.0361738 0"/>
-      <node name="longissi_cap_sklc6_l1_via_c4" position="-0.0180968 -0.0361738 0"/>
-      <node name="longissi_cerv_c4thx_r5" position="-0.00679 0.0261 -0.00487"/>
-      <node name="longissi_cerv_c4thx_l5" position="-0.00679 -0.0261 -0.00487"/>
-      <node name="scalenus_ant_r2" position="0.00743 0.02323 -0.0012"/>
-      <node name="scalenus_ant_l2" position="0.00743 -0.02323 -0.0012"/>
-      <node name="scalenus_med_r1_via_c4" position="-0.00333522 0.0286971 0"/>
-      <node name="scalenus_med_l1_via_c4" position="-0.00333522 -0.0286971 0"/>
-      <node name="semi_cap_sklc5_r1_via_c4" position="-0.020437 0.0226433 0"/>
-      <node name="semi_cap_sklc5_l1_via_c4" position="-0.020437 -0.0226433 0"/>
-      <node name="semi_cap_sklthx_r1_via_c4" position="-0.0515641 0.0254743 0"/>
-      <node name="semi_cap_sklthx_l1_via_c4" position="-0.0515641 -0.0254743 0"/>
-      <node name="semi_cerv_c3thx_r1_via_c4" position="-0.0382614 0.00396884 0"/>
-      <node name="semi_cerv_c3thx_l1_via_c4" position="-0.0382614 -0.00396884 0"/>
-      <node name="splen_cap_sklc6_r1_via_c4" position="-0.0546397 0.0137839 0"/>
-      <node name="splen_cap_sklc6_l1_via_c4" position="-0.0546397 -0.0137839 0"/>
-      <node name="splen_cap_sklthx_r1_via_c4" position="-0.0432089 0.0317969 0"/>
-      <node name="splen_cap_sklthx_l1_via_c4" position="-0.0432089 -0.0317969 0"/>
-      <node name="splen_cerv_c3thx_r1_via_c4" position="-0.0131568 0.0216546 0"/>
-      <node name="splen_cerv_c3thx_l1_via_c4" position="-0.0131568 -0.0216546 0"/>
-      <node name="stern_mast_r1_via_c4" position="0.0199539 0.0428672 0"/>
-      <node name="stern_mast_l1_via_c4" position="0.0199539 -0.0428672 0"/>
-      <node name="trap_cl_r1_via_c4" position="-0.0235439 0.067574 0"/>
-      <node name="trap_cl_l1_via_c4" position="-0.0235439 -0.067574 0"/>
-      <node name="multifidus_c5c3_r_via_c4" position="-0.0203073 0.00761765 0"/>
-      <node name="multifidus_c5c2_r_via_c4" position="-0.0178536 0.0128996 0"/>
-      <node name="multifidus_c6c2_r_via_c4" position="-0.0205336 0.00912476 0"/>
-      <node name="multifidus_c7c3_r_via_c4" position="-0.0225282 0.0037075 0"/>
-      <node name="multifidus_c5c3_l_via_c4" position="-0.0203073 -0.00761765 0"/>
-      <node name="multifidus_c5c2_l_via_c4" position="-0.0178536 -0.0128996 0"/>
-      <node name="multifidus_c6c2_l_via_c4" position="-0.0205336 -0.00912476 0"/>
-      <node name="multifidus_c7c3_l_via_c4" position="-0.0225282 -0.0037075 0"/>
+      <node name="disc_c5" position="0.00565409 0 0.0161949" source="endplate centre of disc C4-C5: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="disc_c3" position="0.0074222 0 0.00256129" source="endplate centre of disc C3-C4: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="all_c5" position="0.0138624 0 0.015405" source="attachment of the ALL C4-C5: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c5" position="-0.00196026 0 0.0130292" source="attachment of the PLL C4-C5: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c5" position="-0.0156937 0 0.0102088" source="attachment of the LF C4-C5: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c5" position="-0.0254344 0 0.00773502" source="attachment of the ISL C4-C5: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c5_r1" position="-0.0101595 0.0275196 0.0149364" source="corner of facet C4-C5 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c5_r2" position="-0.0151628 0.0178657 0.0178555" source="corner of facet C4-C5 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c5_r3" position="-0.00557689 0.017678 0.0119541" source="corner of facet C4-C5 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c5_r" position="-0.00689393 0.0239544 0.0128186" source="attachment of the CL C4-C5 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c5_l1" position="-0.0101595 -0.0275196 0.0149364" source="corner of facet C4-C5 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c5_l2" position="-0.0151628 -0.0178657 0.0178555" source="corner of facet C4-C5 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c5_l3" position="-0.00557689 -0.017678 0.0119541" source="corner of facet C4-C5 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c5_l" position="-0.00689393 -0.0239544 0.0128186" source="attachment of the CL C4-C5 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="all_c3" position="0.0152154 0 0.00525684" source="attachment of the ALL C3-C4: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c3" position="-0.000722652 0 0.00385025" source="attachment of the PLL C3-C4: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c3" position="-0.0147344 0 0.00336658" source="attachment of the LF C3-C4: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c3" position="-0.0247836 0 0.00348359" source="attachment of the ISL C3-C4: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c3_r1" position="-0.0086128 0.0273695 -0.0011126" source="corner of facet C3-C4 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c3_r2" position="-0.010918 0.0170203 0.00267287" source="corner of facet C3-C4 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c3_r3" position="-0.00243499 0.0186102 -0.0045563" source="corner of facet C3-C4 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c3_r" position="-0.0103359 0.0234351 0.00156979" source="attachment of the CL C3-C4 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c3_l1" position="-0.0086128 -0.0273695 -0.0011126" source="corner of facet C3-C4 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c3_l2" position="-0.010918 -0.0170203 0.00267287" source="corner of facet C3-C4 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c3_l3" position="-0.00243499 -0.0186102 -0.0045563" source="corner of facet C3-C4 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c3_l" position="-0.0103359 -0.0234351 0.00156979" source="attachment of the CL C3-C4 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="cleid_mast_r1_via_c4" position="0.0202748 0.0608861 0" source="crossing node: where the straight path from T1/cleid_mast_r1 to Head/cleid_mast_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="cleid_mast_l1_via_c4" position="0.0202748 -0.0608861 0" source="crossing node: where the straight path from T1/cleid_mast_l1 to Head/cleid_mast_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="cleid_occ_r1_via_c4" position="0.00671935 0.0615331 0" source="crossing node: where the straight path from T1/cleid_occ_r1 to Head/cleid_occ_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="cleid_occ_l1_via_c4" position="0.00671935 -0.0615331 0" source="crossing node: where the straight path from T1/cleid_occ_l1 to Head/cleid_occ_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="levator_scap_r1_via_c4" position="-0.0285251 0.0388701 0" source="crossing node: where the straight path from T1/levator_scap_r1 to C2/levator_scap_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="levator_scap_l1_via_c4" position="-0.0285251 -0.0388701 0" source="crossing node: where the straight path from T1/levator_scap_l1 to C2/levator_scap_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="long_cap_sklc4_r1" position="0.00682 0.0242 -0.00494" source="path point 1 of long_cap_sklc4 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_cap_sklc4_l1" position="0.00682 -0.0242 -0.00494" source="path point 1 of long_cap_sklc4 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1c5_r2" position="0.01151 0.0207 -0.00079" source="path point 2 of long_col_c1c5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1c5_l2" position="0.01151 -0.0207 -0.00079" source="path point 2 of long_col_c1c5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_r5" position="0.02235 0.00379 0.00339" source="path point 5 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_l5" position="0.02235 -0.00379 0.00339" source="path point 5 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_r1_via_c4" position="-0.0180968 0.0361738 0" source="crossing node: where the straight path from C6/longissi_cap_sklc6_r1 to Head/longissi_cap_sklc6_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_l1_via_c4" position="-0.0180968 -0.0361738 0" source="crossing node: where the straight path from C6/longissi_cap_sklc6_l1 to Head/longissi_cap_sklc6_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_r5" position="-0.00679 0.0261 -0.00487" source="path point 5 of longissi_cerv_c4thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_l5" position="-0.00679 -0.0261 -0.00487" source="path point 5 of longissi_cerv_c4thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_ant_r2" position="0.00743 0.02323 -0.0012" source="path point 2 of scalenus_ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_ant_l2" position="0.00743 -0.02323 -0.0012" source="path point 2 of scalenus_ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_med_r1_via_c4" position="-0.00333522 0.0286971 0" source="crossing node: where the straight path from T1/scalenus_med_r1 to C3/scalenus_med_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="scalenus_med_l1_via_c4" position="-0.00333522 -0.0286971 0" source="crossing node: where the straight path from T1/scalenus_med_l1 to C3/scalenus_med_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_r1_via_c4" position="-0.020437 0.0226433 0" source="crossing node: where the straight path from C5/semi_cap_sklc5_r1 to Head/semi_cap_sklc5_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_l1_via_c4" position="-0.020437 -0.0226433 0" source="crossing node: where the straight path from C5/semi_cap_sklc5_l1 to Head/semi_cap_sklc5_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_r1_via_c4" position="-0.0515641 0.0254743 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_r1 to Head/semi_cap_sklthx_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_l1_via_c4" position="-0.0515641 -0.0254743 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_l1 to Head/semi_cap_sklthx_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_r1_via_c4" position="-0.0382614 0.00396884 0" source="crossing node: where the straight path from T1/semi_cerv_c3thx_r1 to C3/semi_cerv_c3thx_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_l1_via_c4" position="-0.0382614 -0.00396884 0" source="crossing node: where the straight path from T1/semi_cerv_c3thx_l1 to C3/semi_cerv_c3thx_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_r1_via_c4" position="-0.0546397 0.0137839 0" source="crossing node: where the straight path from C6/splen_cap_sklc6_r1 to Head/splen_cap_sklc6_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_l1_via_c4" position="-0.0546397 -0.0137839 0" source="crossing node: where the straight path from C6/splen_cap_sklc6_l1 to Head/splen_cap_sklc6_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_r1_via_c4" position="-0.0432089 0.0317969 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_r1 to Head/splen_cap_sklthx_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_l1_via_c4" position="-0.0432089 -0.0317969 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_l1 to Head/splen_cap_sklthx_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_r1_via_c4" position="-0.0131568 0.0216546 0" source="crossing node: where the straight path from T1/splen_cerv_c3thx_r1 to C3/splen_cerv_c3thx_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_l1_via_c4" position="-0.0131568 -0.0216546 0" source="crossing node: where the straight path from T1/splen_cerv_c3thx_l1 to C3/splen_cerv_c3thx_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="stern_mast_r1_via_c4" position="0.0199539 0.0428672 0" source="crossing node: where the straight path from T1/stern_mast_r1 to Head/stern_mast_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="stern_mast_l1_via_c4" position="0.0199539 -0.0428672 0" source="crossing node: where the straight path from T1/stern_mast_l1 to Head/stern_mast_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="trap_cl_r1_via_c4" position="-0.0235439 0.067574 0" source="crossing node: where the straight path from T1/trap_cl_r1 to Head/trap_cl_r2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="trap_cl_l1_via_c4" position="-0.0235439 -0.067574 0" source="crossing node: where the straight path from T1/trap_cl_l1 to Head/trap_cl_l2 crosses the centre-of-mass level of C4; docs/models.md#muscles"/>
+      <node name="multifidus_c5c3_r_via_c4" position="-0.0203073 0.00761765 0" source="crossing node: where the straight path from C5/cl_c4_r to C3/isl_c4 crosses the centre-of-mass level of C4; docs/models.md#multifidus"/>
+      <node name="multifidus_c5c2_r_via_c4" position="-0.0178536 0.0128996 0" source="crossing node: where the straight path from C5/cl_c4_r to C2/isl_c3 crosses the centre-of-mass level of C4; docs/models.md#multifidus"/>
+      <node name="multifidus_c6c2_r_via_c4" position="-0.0205336 0.00912476 0" source="crossing node: where the straight path from C6/cl_c5_r to C2/isl_c3 crosses the centre-of-mass level of C4; docs/models.md#multifidus"/>
+      <node name="multifidus_c7c3_r_via_c4" position="-0.0225282 0.0037075 0" source="crossing node: where the straight path from C7/cl_c6_r to C3/isl_c4 crosses the centre-of-mass level of C4; docs/models.md#multifidus"/>
+      <node name="multifidus_c5c3_l_via_c4" position="-0.0203073 -0.00761765 0" source="crossing node: where the straight path from C5/cl_c4_l to C3/isl_c4 crosses the centre-of-mass level of C4; docs/models.md#multifidus"/>
+      <node name="multifidus_c5c2_l_via_c4" position="-0.0178536 -0.0128996 0" source="crossing node: where the straight path from C5/cl_c4_l to C2/isl_c3 crosses the centre-of-mass level of C4; docs/models.md#multifidus"/>
+      <node name="multifidus_c6c2_l_via_c4" position="-0.0205336 -0.00912476 0" source="crossing node: where the straight path from C6/cl_c5_l to C2/isl_c3 crosses the centre-of-mass level of C4; docs/models.md#multifidus"/>
+      <node name="multifidus_c7c3_l_via_c4" position="-0.0225282 -0.0037075 0" source="crossing node: where the straight path from C7/cl_c6_l to C3/isl_c4 crosses the centre-of-mass level of C4; docs/models.md#multifidus"/>
     </body>
     <body name="C5" mass="0.13971493346611225" inertia="0.00010864 9.03024e-05 0.000192981" position="-0.046223 0 -0.4076" source="mass: de Leva 1996 (J Biomech 29:1223) head+neck 6.94 % of a 78 kg male less the head, in the proportions of HYOID's cerv5 segment (x 0.3256); centre of mass: HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); inertia of an elliptic neck slice (semi-axes 50 x 55 mm, 16 mm thick) of that mass, docs/models.md#bodies">
-      <node name="disc_c6" position="0.00581266 0 0.0122131"/>
-      <node name="disc_c4" position="0.00799591 0 0.00107506"/>
-      <node name="all_c6" position="0.0139817 0 0.0110876"/>
-      <node name="pll_c6" position="-0.00192498 0 0.00936199"/>
-      <node name="lf_c6" position="-0.0157624 0 0.00710648"/>
-      <node name="isl_c6" position="-0.0255963 0 0.00503382"/>
-      <node name="facet_c6_r1" position="-0.00990774 0.0275432 0.011663"/>
-      <node name="facet_c6_r2" position="-0.0149145 0.0180148 0.0149634"/>
-      <node name="facet_c6_r3" position="-0.0058818 0.0175965 0.00825624"/>
-      <node name="cl_c6_r" position="-0.00702543 0.0239029 0.00924454"/>
-      <node name="facet_c6_l1" position="-0.00990774 -0.0275432 0.011663"/>
-      <node name="facet_c6_l2" position="-0.0149145 -0.0180148 0.0149634"/>
-      <node name="facet_c6_l3" position="-0.0058818 -0.0175965 0.00825624"/>
-      <node name="cl_c6_l" position="-0.00702543 -0.0239029 0.00924454"/>
-      <node name="all_c4" position="0.0156103 0 0.00424076"/>
-      <node name="pll_c4" position="-0.000212375 0 0.00186502"/>
-      <node name="lf_c4" position="-0.0141685 0 0.000527927"/>
-      <node name="isl_c4" position="-0.0242062 0 3.20026e-05"/>
-      <node name="facet_c4_r1" position="-0.0063635 0.0274985 -0.0033562"/>
-      <node name="facet_c4_r2" position="-0.0113668 0.0178446 -0.000437117"/>
-      <node name="facet_c4_r3" position="-0.0017809 0.0176569 -0.00633846"/>
-      <node name="cl_c4_r" position="-0.00990951 0.0240667 -0.00128056"/>
-      <node name="facet_c4_l1" position="-0.0063635 -0.0274985 -0.0033562"/>
-      <node name="facet_c4_l2" position="-0.0113668 -0.0178446 -0.000437117"/>
-      <node name="facet_c4_l3" position="-0.0017809 -0.0176569 -0.00633846"/>
-      <node name="cl_c4_l" position="-0.00990951 -0.0240667 -0.00128056"/>
-      <node name="omo_hyoid_r1_via_c5" position="0.0488094 0.0200956 0"/>
-      <node name="omo_hyoid_l1_via_c5" position="0.0488094 -0.0200956 0"/>
-      <node name="sterno_hyoid_r1_via_c5" position="0.0617454 0.00698366 0"/>
-      <node name="sterno_hyoid_l1_via_c5" position="0.0617454 -0.00698366 0"/>
-      <node name="cleid_mast_r1_via_c5" position="0.027785 0.0598519 0"/>
-      <node name="cleid_mast_l1_via_c5" position="0.027785 -0.0598519 0"/>
-      <node name="cleid_occ_r1_via_c5" position="0.0172981 0.0603524 0"/>
-      <node name="cleid_occ_l1_via_c5" position="0.0172981 -0.0603524 0"/>
-      <node name="iliocost_cerv_c5rib_r3" position="-0.0095 0.026 -0.00628"/>
-      <node name="iliocost_cerv_c5rib_l3" position="-0.0095 -0.026 -0.00628"/>
-      <node name="levator_scap_r1_via_c5" position="-0.0372882 0.04959 0"/>
-      <node name="levator_scap_l1_via_c5" position="-0.0372882 -0.04959 0"/>
-      <node name="long_col_c1c5_r1" position="0.00659 0.0238 -0.00259"/>
-      <node name="long_col_c1c5_l1" position="0.00659 -0.0238 -0.00259"/>
-      <node name="long_col_c1thx_r4" position="0.02218 0.0039 0.00402"/>
-      <node name="long_col_c1thx_l4" position="0.02218 -0.0039 0.00402"/>
-      <node name="long_col_c5thx_r8" position="0.00659 0.0238 -0.00259"/>
-      <node name="long_col_c5thx_l8" position="0.00659 -0.0238 -0.00259"/>
-      <node name="longissi_cap_sklc6_r1_via_c5" position="-0.0132838 0.0303043 0"/>
-      <node name="longissi_cap_sklc6_l1_via_c5" position="-0.0132838 -0.0303043 0"/>
-      <node name="longissi_cerv_c4thx_r4_via_c5" position="-0.0167356 0.0268451 0"/>
-      <node name="longissi_cerv_c4thx_l4_via_c5" position="-0.0167356 -0.0268451 0"/>
-      <node name="scalenus_ant_r1_via_c5" position="0.0135569 0.0296553 0"/>
-      <node name="scalenus_ant_l1_via_c5" position="0.0135569 -0.0296553 0"/>
-      <node name="scalenus_med_r1_via_c5" position="0.00260847 0.0366341 0"/>
-      <node name="scalenus_med_l1_via_c5" position="0.00260847 -0.0366341 0"/>
-      <node name="scalenus_post_r2" position="-0.0033 0.0257 -0.00741"/>
-      <node name="scalenus_post_l2" position="-0.0033 -0.0257 -0.00741"/>
-      <node name="semi_cap_sklc5_r1" position="-0.00941 0.0235 -0.00524"/>
-      <node name="semi_cap_sklc5_l1" position="-0.00941 -0.0235 -0.00524"/>
-      <node name="semi_cap_sklthx_r1_via_c5" position="-0.044869 0.0290961 0"/>
-      <node name="semi_cap_sklthx_l1_via_c5" position="-0.044869 -0.0290961 0"/>
-      <node name="semi_cerv_c3thx_r1_via_c5" position="-0.037149 0.00957143 0"/>
-      <node name="semi_cerv_c3thx_l1_via_c5" position="-0.037149 -0.00957143 0"/>
-      <node name="splen_cap_sklc6_r1_via_c5" position="-0.052526 0.0060893 0"/>
-      <node name="splen_cap_sklc6_l1_via_c5" position="-0.052526 -0.0060893 0"/>
-      <node name="splen_cap_sklthx_r1_via_c5" position="-0.0440659 0.0254037 0"/>
-      <node name="splen_cap_sklthx_l1_via_c5" position="-0.0440659 -0.0254037 0"/>
-      <node name="splen_cerv_c3thx_r1_via_c5" position="-0.0187021 0.0195719 0"/>
-      <node name="splen_cerv_c3thx_l1_via_c5" position="-0.0187021 -0.0195719 0"/>
-      <node name="stern_mast_r1_via_c5" position="0.0273668 0.0363744 0"/>
-      <node name="stern_mast_l1_via_c5" position="0.0273668 -0.0363744 0"/>
-      <node name="trap_cl_r1_via_c5" position="-0.00972235 0.0802764 0"/>
-      <node name="trap_cl_l1_via_c5" position="-0.00972235 -0.0802764 0"/>
-      <node name="multifidus_c6c4_r_via_c5" position="-0.0181049 0.0105655 0"/>
-      <node name="multifidus_c6c2_r_via_c5" position="-0.0147265 0.0175771 0"/>
-      <node name="multifidus_c7c3_r_via_c5" position="-0.0167446 0.0122737 0"/>
-      <node name="multifidus_t1c4_r_via_c5" position="-0.0216883 0.00522749 0"/>
-      <node name="multifidus_c6c4_l_via_c5" position="-0.0181049 -0.0105655 0"/>
-      <node name="multifidus_c6c2_l_via_c5" position="-0.0147265 -0.0175771 0"/>
-      <node name="multifidus_c7c3_l_via_c5" position="-0.0167446 -0.0122737 0"/>
-      <node name="multifidus_t1c4_l_via_c5" position="-0.0216883 -0.00522749 0"/>
+      <node name="disc_c6" position="0.00581266 0 0.0122131" source="endplate centre of disc C5-C6: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="disc_c4" position="0.00799591 0 0.00107506" source="endplate centre of disc C4-C5: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="all_c6" position="0.0139817 0 0.0110876" source="attachment of the ALL C5-C6: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c6" position="-0.00192498 0 0.00936199" source="attachment of the PLL C5-C6: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c6" position="-0.0157624 0 0.00710648" source="attachment of the LF C5-C6: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c6" position="-0.0255963 0 0.00503382" source="attachment of the ISL C5-C6: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c6_r1" position="-0.00990774 0.0275432 0.011663" source="corner of facet C5-C6 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c6_r2" position="-0.0149145 0.0180148 0.0149634" source="corner of facet C5-C6 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c6_r3" position="-0.0058818 0.0175965 0.00825624" source="corner of facet C5-C6 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c6_r" position="-0.00702543 0.0239029 0.00924454" source="attachment of the CL C5-C6 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c6_l1" position="-0.00990774 -0.0275432 0.011663" source="corner of facet C5-C6 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c6_l2" position="-0.0149145 -0.0180148 0.0149634" source="corner of facet C5-C6 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c6_l3" position="-0.0058818 -0.0175965 0.00825624" source="corner of facet C5-C6 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c6_l" position="-0.00702543 -0.0239029 0.00924454" source="attachment of the CL C5-C6 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="all_c4" position="0.0156103 0 0.00424076" source="attachment of the ALL C4-C5: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c4" position="-0.000212375 0 0.00186502" source="attachment of the PLL C4-C5: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c4" position="-0.0141685 0 0.000527927" source="attachment of the LF C4-C5: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c4" position="-0.0242062 0 3.20026e-05" source="attachment of the ISL C4-C5: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c4_r1" position="-0.0063635 0.0274985 -0.0033562" source="corner of facet C4-C5 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c4_r2" position="-0.0113668 0.0178446 -0.000437117" source="corner of facet C4-C5 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c4_r3" position="-0.0017809 0.0176569 -0.00633846" source="corner of facet C4-C5 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c4_r" position="-0.00990951 0.0240667 -0.00128056" source="attachment of the CL C4-C5 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c4_l1" position="-0.0063635 -0.0274985 -0.0033562" source="corner of facet C4-C5 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c4_l2" position="-0.0113668 -0.0178446 -0.000437117" source="corner of facet C4-C5 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c4_l3" position="-0.0017809 -0.0176569 -0.00633846" source="corner of facet C4-C5 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c4_l" position="-0.00990951 -0.0240667 -0.00128056" source="attachment of the CL C4-C5 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="omo_hyoid_r1_via_c5" position="0.0488094 0.0200956 0" source="crossing node: where the straight path from C3/omo_hyoid_r1 to T1/omo_hyoid_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="omo_hyoid_l1_via_c5" position="0.0488094 -0.0200956 0" source="crossing node: where the straight path from C3/omo_hyoid_l1 to T1/omo_hyoid_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="sterno_hyoid_r1_via_c5" position="0.0617454 0.00698366 0" source="crossing node: where the straight path from C3/sterno_hyoid_r1 to T1/sterno_hyoid_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="sterno_hyoid_l1_via_c5" position="0.0617454 -0.00698366 0" source="crossing node: where the straight path from C3/sterno_hyoid_l1 to T1/sterno_hyoid_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="cleid_mast_r1_via_c5" position="0.027785 0.0598519 0" source="crossing node: where the straight path from T1/cleid_mast_r1 to Head/cleid_mast_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="cleid_mast_l1_via_c5" position="0.027785 -0.0598519 0" source="crossing node: where the straight path from T1/cleid_mast_l1 to Head/cleid_mast_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="cleid_occ_r1_via_c5" position="0.0172981 0.0603524 0" source="crossing node: where the straight path from T1/cleid_occ_r1 to Head/cleid_occ_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="cleid_occ_l1_via_c5" position="0.0172981 -0.0603524 0" source="crossing node: where the straight path from T1/cleid_occ_l1 to Head/cleid_occ_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="iliocost_cerv_c5rib_r3" position="-0.0095 0.026 -0.00628" source="path point 3 of iliocost_cerv_c5rib in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="iliocost_cerv_c5rib_l3" position="-0.0095 -0.026 -0.00628" source="path point 3 of iliocost_cerv_c5rib in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="levator_scap_r1_via_c5" position="-0.0372882 0.04959 0" source="crossing node: where the straight path from T1/levator_scap_r1 to C2/levator_scap_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="levator_scap_l1_via_c5" position="-0.0372882 -0.04959 0" source="crossing node: where the straight path from T1/levator_scap_l1 to C2/levator_scap_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="long_col_c1c5_r1" position="0.00659 0.0238 -0.00259" source="path point 1 of long_col_c1c5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1c5_l1" position="0.00659 -0.0238 -0.00259" source="path point 1 of long_col_c1c5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_r4" position="0.02218 0.0039 0.00402" source="path point 4 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_l4" position="0.02218 -0.0039 0.00402" source="path point 4 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_r8" position="0.00659 0.0238 -0.00259" source="path point 8 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_l8" position="0.00659 -0.0238 -0.00259" source="path point 8 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_r1_via_c5" position="-0.0132838 0.0303043 0" source="crossing node: where the straight path from C6/longissi_cap_sklc6_r1 to Head/longissi_cap_sklc6_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_l1_via_c5" position="-0.0132838 -0.0303043 0" source="crossing node: where the straight path from C6/longissi_cap_sklc6_l1 to Head/longissi_cap_sklc6_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_r4_via_c5" position="-0.0167356 0.0268451 0" source="crossing node: where the straight path from T1/longissi_cerv_c4thx_r4 to C4/longissi_cerv_c4thx_r5 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_l4_via_c5" position="-0.0167356 -0.0268451 0" source="crossing node: where the straight path from T1/longissi_cerv_c4thx_l4 to C4/longissi_cerv_c4thx_l5 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="scalenus_ant_r1_via_c5" position="0.0135569 0.0296553 0" source="crossing node: where the straight path from T1/scalenus_ant_r1 to C4/scalenus_ant_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="scalenus_ant_l1_via_c5" position="0.0135569 -0.0296553 0" source="crossing node: where the straight path from T1/scalenus_ant_l1 to C4/scalenus_ant_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="scalenus_med_r1_via_c5" position="0.00260847 0.0366341 0" source="crossing node: where the straight path from T1/scalenus_med_r1 to C3/scalenus_med_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="scalenus_med_l1_via_c5" position="0.00260847 -0.0366341 0" source="crossing node: where the straight path from T1/scalenus_med_l1 to C3/scalenus_med_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="scalenus_post_r2" position="-0.0033 0.0257 -0.00741" source="path point 2 of scalenus_post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_post_l2" position="-0.0033 -0.0257 -0.00741" source="path point 2 of scalenus_post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_r1" position="-0.00941 0.0235 -0.00524" source="path point 1 of semi_cap_sklc5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklc5_l1" position="-0.00941 -0.0235 -0.00524" source="path point 1 of semi_cap_sklc5 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_r1_via_c5" position="-0.044869 0.0290961 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_r1 to Head/semi_cap_sklthx_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_l1_via_c5" position="-0.044869 -0.0290961 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_l1 to Head/semi_cap_sklthx_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_r1_via_c5" position="-0.037149 0.00957143 0" source="crossing node: where the straight path from T1/semi_cerv_c3thx_r1 to C3/semi_cerv_c3thx_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_l1_via_c5" position="-0.037149 -0.00957143 0" source="crossing node: where the straight path from T1/semi_cerv_c3thx_l1 to C3/semi_cerv_c3thx_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_r1_via_c5" position="-0.052526 0.0060893 0" source="crossing node: where the straight path from C6/splen_cap_sklc6_r1 to Head/splen_cap_sklc6_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_l1_via_c5" position="-0.052526 -0.0060893 0" source="crossing node: where the straight path from C6/splen_cap_sklc6_l1 to Head/splen_cap_sklc6_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_r1_via_c5" position="-0.0440659 0.0254037 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_r1 to Head/splen_cap_sklthx_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_l1_via_c5" position="-0.0440659 -0.0254037 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_l1 to Head/splen_cap_sklthx_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_r1_via_c5" position="-0.0187021 0.0195719 0" source="crossing node: where the straight path from T1/splen_cerv_c3thx_r1 to C3/splen_cerv_c3thx_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_l1_via_c5" position="-0.0187021 -0.0195719 0" source="crossing node: where the straight path from T1/splen_cerv_c3thx_l1 to C3/splen_cerv_c3thx_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="stern_mast_r1_via_c5" position="0.0273668 0.0363744 0" source="crossing node: where the straight path from T1/stern_mast_r1 to Head/stern_mast_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="stern_mast_l1_via_c5" position="0.0273668 -0.0363744 0" source="crossing node: where the straight path from T1/stern_mast_l1 to Head/stern_mast_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="trap_cl_r1_via_c5" position="-0.00972235 0.0802764 0" source="crossing node: where the straight path from T1/trap_cl_r1 to Head/trap_cl_r2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="trap_cl_l1_via_c5" position="-0.00972235 -0.0802764 0" source="crossing node: where the straight path from T1/trap_cl_l1 to Head/trap_cl_l2 crosses the centre-of-mass level of C5; docs/models.md#muscles"/>
+      <node name="multifidus_c6c4_r_via_c5" position="-0.0181049 0.0105655 0" source="crossing node: where the straight path from C6/cl_c5_r to C4/isl_c5 crosses the centre-of-mass level of C5; docs/models.md#multifidus"/>
+      <node name="multifidus_c6c2_r_via_c5" position="-0.0147265 0.0175771 0" source="crossing node: where the straight path from C6/cl_c5_r to C2/isl_c3 crosses the centre-of-mass level of C5; docs/models.md#multifidus"/>
+      <node name="multifidus_c7c3_r_via_c5" position="-0.0167446 0.0122737 0" source="crossing node: where the straight path from C7/cl_c6_r to C3/isl_c4 crosses the centre-of-mass level of C5; docs/models.md#multifidus"/>
+      <node name="multifidus_t1c4_r_via_c5" position="-0.0216883 0.00522749 0" source="crossing node: where the straight path from T1/cl_c7_r to C4/isl_c5 crosses the centre-of-mass level of C5; docs/models.md#multifidus"/>
+      <node name="multifidus_c6c4_l_via_c5" position="-0.0181049 -0.0105655 0" source="crossing node: where the straight path from C6/cl_c5_l to C4/isl_c5 crosses the centre-of-mass level of C5; docs/models.md#multifidus"/>
+      <node name="multifidus_c6c2_l_via_c5" position="-0.0147265 -0.0175771 0" source="crossing node: where the straight path from C6/cl_c5_l to C2/isl_c3 crosses the centre-of-mass level of C5; docs/models.md#multifidus"/>
+      <node name="multifidus_c7c3_l_via_c5" position="-0.0167446 -0.0122737 0" source="crossing node: where the straight path from C7/cl_c6_l to C3/isl_c4 crosses the centre-of-mass level of C5; docs/models.md#multifidus"/>
+      <node name="multifidus_t1c4_l_via_c5" position="-0.0216883 -0.00522749 0" source="crossing node: where the straight path from T1/cl_c7_l to C4/isl_c5 crosses the centre-of-mass level of C5; docs/models.md#multifidus"/>
     </body>
     <body name="C6" mass="0.16532299586253482" inertia="0.000128552 0.000106854 0.000228352" position="-0.050303 0 -0.3898" source="mass: de Leva 1996 (J Biomech 29:1223) head+neck 6.94 % of a 78 kg male less the head, in the proportions of HYOID's cerv6 segment (x 0.3256); centre of mass: HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); inertia of an elliptic neck slice (semi-axes 50 x 55 mm, 16 mm thick) of that mass, docs/models.md#bodies">
-      <node name="disc_c7" position="0.00969189 0 0.00826526"/>
-      <node name="disc_c5" position="0.00940734 0 -0.00111312"/>
-      <node name="all_c7" position="0.0179336 0 0.00799133"/>
-      <node name="pll_c7" position="0.00229093 0 0.00462853"/>
-      <node name="lf_c7" position="-0.0112387 0 0.000952837"/>
-      <node name="isl_c7" position="-0.0208052 0 -0.00212657"/>
-      <node name="facet_c7_r1" position="-0.00576941 0.0275622 0.00615795"/>
-      <node name="facet_c7_r2" position="-0.0112173 0.0181463 0.00905813"/>
-      <node name="facet_c7_r3" position="-0.00178409 0.0175356 0.00294334"/>
-      <node name="cl_c7_r" position="-0.00290538 0.0238644 0.0038806"/>
-      <node name="facet_c7_l1" position="-0.00576941 -0.0275622 0.00615795"/>
-      <node name="facet_c7_l2" position="-0.0112173 -0.0181463 0.00905813"/>
-      <node name="facet_c7_l3" position="-0.00178409 -0.0175356 0.00294334"/>
-      <node name="cl_c7_l" position="-0.00290538 -0.0238644 0.0038806"/>
-      <node name="all_c5" position="0.017145 0 0.00173801"/>
-      <node name="pll_c5" position="0.0012383 0 1.24163e-05"/>
-      <node name="lf_c5" position="-0.0127609 0 -0.000751849"/>
-      <node name="isl_c5" position="-0.0228104 0 -0.000836175"/>
-      <node name="facet_c5_r1" position="-0.00493557 0.0274917 -0.00493227"/>
-      <node name="facet_c5_r2" position="-0.00994233 0.0179633 -0.00163192"/>
-      <node name="facet_c5_r3" position="-0.000909626 0.017545 -0.00833903"/>
-      <node name="cl_c5_r" position="-0.00847176 0.0241486 -0.00258475"/>
-      <node name="facet_c5_l1" position="-0.00493557 -0.0274917 -0.00493227"/>
-      <node name="facet_c5_l2" position="-0.00994233 -0.0179633 -0.00163192"/>
-      <node name="facet_c5_l3" position="-0.000909626 -0.017545 -0.00833903"/>
-      <node name="cl_c5_l" position="-0.00847176 -0.0241486 -0.00258475"/>
-      <node name="omo_hyoid_r1_via_c6" position="0.0414555 0.0286371 0"/>
-      <node name="omo_hyoid_l1_via_c6" position="0.0414555 -0.0286371 0"/>
-      <node name="sternothyroid_r1_via_c6" position="0.0499262 0.0133669 0"/>
-      <node name="sternothyroid_l1_via_c6" position="0.0499262 -0.0133669 0"/>
-      <node name="sterno_hyoid_r1_via_c6" position="0.0602923 0.0093905 0"/>
-      <node name="sterno_hyoid_l1_via_c6" position="0.0602923 -0.0093905 0"/>
-      <node name="cleid_mast_r1_via_c6" position="0.0359581 0.0589112 0"/>
-      <node name="cleid_mast_l1_via_c6" position="0.0359581 -0.0589112 0"/>
-      <node name="cleid_occ_r1_via_c6" position="0.0282623 0.0592785 0"/>
-      <node name="cleid_occ_l1_via_c6" position="0.0282623 -0.0592785 0"/>
-      <node name="iliocost_cerv_c5rib_r2_via_c6" position="-0.0234106 0.0352146 0"/>
-      <node name="iliocost_cerv_c5rib_l2_via_c6" position="-0.0234106 -0.0352146 0"/>
-      <node name="levator_scap_r1_via_c6" position="-0.0439164 0.0593403 0"/>
-      <node name="levator_scap_l1_via_c6" position="-0.0439164 -0.0593403 0"/>
-      <node name="long_col_c1thx_r3" position="0.02294 0.00402 0.00409"/>
-      <node name="long_col_c1thx_l3" position="0.02294 -0.00402 0.00409"/>
-      <node name="long_col_c5thx_r7" position="0.00941 0.02216 -0.00073"/>
-      <node name="long_col_c5thx_l7" position="0.00941 -0.02216 -0.00073"/>
-      <node name="longissi_cap_sklc6_r1" position="-0.00837 0.02759 -0.00875"/>
-      <node name="longissi_cap_sklc6_l1" position="-0.00837 -0.02759 -0.00875"/>
-      <node name="longissi_cerv_c4thx_r4_via_c6" position="-0.0220913 0.0273878 0"/>
-      <node name="longissi_cerv_c4thx_l4_via_c6" position="-0.0220913 -0.0273878 0"/>
-      <node name="scalenus_ant_r1_via_c6" position="0.0203081 0.0351617 0"/>
-      <node name="scalenus_ant_l1_via_c6" position="0.0203081 -0.0351617 0"/>
-      <node name="scalenus_med_r1_via_c6" position="0.00935681 0.0438532 0"/>
-      <node name="scalenus_med_l1_via_c6" position="0.00935681 -0.0438532 0"/>
-      <node name="scalenus_post_r1_via_c6" position="0.00401854 0.0455358 0"/>
-      <node name="scalenus_post_l1_via_c6" position="0.00401854 -0.0455358 0"/>
-      <node name="semi_cap_sklthx_r1_via_c6" position="-0.0374371 0.0323903 0"/>
-      <node name="semi_cap_sklthx_l1_via_c6" position="-0.0374371 -0.0323903 0"/>
-      <node name="semi_cerv_c3thx_r1_via_c6" position="-0.0347949 0.0146673 0"/>
-      <node name="semi_cerv_c3thx_l1_via_c6" position="-0.0347949 -0.0146673 0"/>
-      <node name="splen_cap_sklc6_r1" position="-0.0488 0.00305 -0.01007"/>
-      <node name="splen_cap_sklc6_l1" position="-0.0488 -0.00305 -0.01007"/>
-      <node name="splen_cap_sklthx_r1_via_c6" position="-0.0435031 0.0195888 0"/>
-      <node name="splen_cap_sklthx_l1_via_c6" position="-0.0435031 -0.0195888 0"/>
-      <node name="splen_cerv_c3thx_r1_via_c6" position="-0.0224036 0.0176775 0"/>
-      <node name="splen_cerv_c3thx_l1_via_c6" position="-0.0224036 -0.0176775 0"/>
-      <node name="stern_mast_r1_via_c6" position="0.0354515 0.0304687 0"/>
-      <node name="stern_mast_l1_via_c6" position="0.0354515 -0.0304687 0"/>
-      <node name="trap_cl_r1_via_c6" position="0.00419136 0.0918299 0"/>
-      <node name="trap_cl_l1_via_c6" position="0.00419136 -0.0918299 0"/>
-      <node name="multifidus_c7c5_r_via_c6" position="-0.0142191 0.0138941 0"/>
-      <node name="multifidus_c7c3_r_via_c6" position="-0.0101418 0.0200652 0"/>
-      <node name="multifidus_t1c4_r_via_c6" position="-0.0165012 0.0130897 0"/>
-      <node name="multifidus_c7c5_l_via_c6" position="-0.0142191 -0.0138941 0"/>
-      <node name="multifidus_c7c3_l_via_c6" position="-0.0101418 -0.0200652 0"/>
-      <node name="multifidus_t1c4_l_via_c6" position="-0.0165012 -0.0130897 0"/>
+      <node name="disc_c7" position="0.00969189 0 0.00826526" source="endplate centre of disc C6-C7: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="disc_c5" position="0.00940734 0 -0.00111312" source="endplate centre of disc C5-C6: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="all_c7" position="0.0179336 0 0.00799133" source="attachment of the ALL C6-C7: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c7" position="0.00229093 0 0.00462853" source="attachment of the PLL C6-C7: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c7" position="-0.0112387 0 0.000952837" source="attachment of the LF C6-C7: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c7" position="-0.0208052 0 -0.00212657" source="attachment of the ISL C6-C7: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c7_r1" position="-0.00576941 0.0275622 0.00615795" source="corner of facet C6-C7 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c7_r2" position="-0.0112173 0.0181463 0.00905813" source="corner of facet C6-C7 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c7_r3" position="-0.00178409 0.0175356 0.00294334" source="corner of facet C6-C7 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c7_r" position="-0.00290538 0.0238644 0.0038806" source="attachment of the CL C6-C7 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c7_l1" position="-0.00576941 -0.0275622 0.00615795" source="corner of facet C6-C7 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c7_l2" position="-0.0112173 -0.0181463 0.00905813" source="corner of facet C6-C7 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c7_l3" position="-0.00178409 -0.0175356 0.00294334" source="corner of facet C6-C7 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c7_l" position="-0.00290538 -0.0238644 0.0038806" source="attachment of the CL C6-C7 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="all_c5" position="0.017145 0 0.00173801" source="attachment of the ALL C5-C6: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c5" position="0.0012383 0 1.24163e-05" source="attachment of the PLL C5-C6: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c5" position="-0.0127609 0 -0.000751849" source="attachment of the LF C5-C6: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c5" position="-0.0228104 0 -0.000836175" source="attachment of the ISL C5-C6: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c5_r1" position="-0.00493557 0.0274917 -0.00493227" source="corner of facet C5-C6 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c5_r2" position="-0.00994233 0.0179633 -0.00163192" source="corner of facet C5-C6 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c5_r3" position="-0.000909626 0.017545 -0.00833903" source="corner of facet C5-C6 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c5_r" position="-0.00847176 0.0241486 -0.00258475" source="attachment of the CL C5-C6 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c5_l1" position="-0.00493557 -0.0274917 -0.00493227" source="corner of facet C5-C6 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c5_l2" position="-0.00994233 -0.0179633 -0.00163192" source="corner of facet C5-C6 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c5_l3" position="-0.000909626 -0.017545 -0.00833903" source="corner of facet C5-C6 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c5_l" position="-0.00847176 -0.0241486 -0.00258475" source="attachment of the CL C5-C6 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="omo_hyoid_r1_via_c6" position="0.0414555 0.0286371 0" source="crossing node: where the straight path from C3/omo_hyoid_r1 to T1/omo_hyoid_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="omo_hyoid_l1_via_c6" position="0.0414555 -0.0286371 0" source="crossing node: where the straight path from C3/omo_hyoid_l1 to T1/omo_hyoid_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="sternothyroid_r1_via_c6" position="0.0499262 0.0133669 0" source="crossing node: where the straight path from C3/sternothyroid_r1 to T1/sternothyroid_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="sternothyroid_l1_via_c6" position="0.0499262 -0.0133669 0" source="crossing node: where the straight path from C3/sternothyroid_l1 to T1/sternothyroid_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="sterno_hyoid_r1_via_c6" position="0.0602923 0.0093905 0" source="crossing node: where the straight path from C3/sterno_hyoid_r1 to T1/sterno_hyoid_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="sterno_hyoid_l1_via_c6" position="0.0602923 -0.0093905 0" source="crossing node: where the straight path from C3/sterno_hyoid_l1 to T1/sterno_hyoid_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="cleid_mast_r1_via_c6" position="0.0359581 0.0589112 0" source="crossing node: where the straight path from T1/cleid_mast_r1 to Head/cleid_mast_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="cleid_mast_l1_via_c6" position="0.0359581 -0.0589112 0" source="crossing node: where the straight path from T1/cleid_mast_l1 to Head/cleid_mast_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="cleid_occ_r1_via_c6" position="0.0282623 0.0592785 0" source="crossing node: where the straight path from T1/cleid_occ_r1 to Head/cleid_occ_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="cleid_occ_l1_via_c6" position="0.0282623 -0.0592785 0" source="crossing node: where the straight path from T1/cleid_occ_l1 to Head/cleid_occ_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="iliocost_cerv_c5rib_r2_via_c6" position="-0.0234106 0.0352146 0" source="crossing node: where the straight path from T1/iliocost_cerv_c5rib_r2 to C5/iliocost_cerv_c5rib_r3 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="iliocost_cerv_c5rib_l2_via_c6" position="-0.0234106 -0.0352146 0" source="crossing node: where the straight path from T1/iliocost_cerv_c5rib_l2 to C5/iliocost_cerv_c5rib_l3 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="levator_scap_r1_via_c6" position="-0.0439164 0.0593403 0" source="crossing node: where the straight path from T1/levator_scap_r1 to C2/levator_scap_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="levator_scap_l1_via_c6" position="-0.0439164 -0.0593403 0" source="crossing node: where the straight path from T1/levator_scap_l1 to C2/levator_scap_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_r3" position="0.02294 0.00402 0.00409" source="path point 3 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_l3" position="0.02294 -0.00402 0.00409" source="path point 3 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_r7" position="0.00941 0.02216 -0.00073" source="path point 7 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_l7" position="0.00941 -0.02216 -0.00073" source="path point 7 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_r1" position="-0.00837 0.02759 -0.00875" source="path point 1 of longissi_cap_sklc6 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cap_sklc6_l1" position="-0.00837 -0.02759 -0.00875" source="path point 1 of longissi_cap_sklc6 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_r4_via_c6" position="-0.0220913 0.0273878 0" source="crossing node: where the straight path from T1/longissi_cerv_c4thx_r4 to C4/longissi_cerv_c4thx_r5 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_l4_via_c6" position="-0.0220913 -0.0273878 0" source="crossing node: where the straight path from T1/longissi_cerv_c4thx_l4 to C4/longissi_cerv_c4thx_l5 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="scalenus_ant_r1_via_c6" position="0.0203081 0.0351617 0" source="crossing node: where the straight path from T1/scalenus_ant_r1 to C4/scalenus_ant_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="scalenus_ant_l1_via_c6" position="0.0203081 -0.0351617 0" source="crossing node: where the straight path from T1/scalenus_ant_l1 to C4/scalenus_ant_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="scalenus_med_r1_via_c6" position="0.00935681 0.0438532 0" source="crossing node: where the straight path from T1/scalenus_med_r1 to C3/scalenus_med_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="scalenus_med_l1_via_c6" position="0.00935681 -0.0438532 0" source="crossing node: where the straight path from T1/scalenus_med_l1 to C3/scalenus_med_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="scalenus_post_r1_via_c6" position="0.00401854 0.0455358 0" source="crossing node: where the straight path from T1/scalenus_post_r1 to C5/scalenus_post_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="scalenus_post_l1_via_c6" position="0.00401854 -0.0455358 0" source="crossing node: where the straight path from T1/scalenus_post_l1 to C5/scalenus_post_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_r1_via_c6" position="-0.0374371 0.0323903 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_r1 to Head/semi_cap_sklthx_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_l1_via_c6" position="-0.0374371 -0.0323903 0" source="crossing node: where the straight path from T1/semi_cap_sklthx_l1 to Head/semi_cap_sklthx_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_r1_via_c6" position="-0.0347949 0.0146673 0" source="crossing node: where the straight path from T1/semi_cerv_c3thx_r1 to C3/semi_cerv_c3thx_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_l1_via_c6" position="-0.0347949 -0.0146673 0" source="crossing node: where the straight path from T1/semi_cerv_c3thx_l1 to C3/semi_cerv_c3thx_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_r1" position="-0.0488 0.00305 -0.01007" source="path point 1 of splen_cap_sklc6 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cap_sklc6_l1" position="-0.0488 -0.00305 -0.01007" source="path point 1 of splen_cap_sklc6 in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_r1_via_c6" position="-0.0435031 0.0195888 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_r1 to Head/splen_cap_sklthx_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_l1_via_c6" position="-0.0435031 -0.0195888 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_l1 to Head/splen_cap_sklthx_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_r1_via_c6" position="-0.0224036 0.0176775 0" source="crossing node: where the straight path from T1/splen_cerv_c3thx_r1 to C3/splen_cerv_c3thx_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_l1_via_c6" position="-0.0224036 -0.0176775 0" source="crossing node: where the straight path from T1/splen_cerv_c3thx_l1 to C3/splen_cerv_c3thx_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="stern_mast_r1_via_c6" position="0.0354515 0.0304687 0" source="crossing node: where the straight path from T1/stern_mast_r1 to Head/stern_mast_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="stern_mast_l1_via_c6" position="0.0354515 -0.0304687 0" source="crossing node: where the straight path from T1/stern_mast_l1 to Head/stern_mast_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="trap_cl_r1_via_c6" position="0.00419136 0.0918299 0" source="crossing node: where the straight path from T1/trap_cl_r1 to Head/trap_cl_r2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="trap_cl_l1_via_c6" position="0.00419136 -0.0918299 0" source="crossing node: where the straight path from T1/trap_cl_l1 to Head/trap_cl_l2 crosses the centre-of-mass level of C6; docs/models.md#muscles"/>
+      <node name="multifidus_c7c5_r_via_c6" position="-0.0142191 0.0138941 0" source="crossing node: where the straight path from C7/cl_c6_r to C5/isl_c6 crosses the centre-of-mass level of C6; docs/models.md#multifidus"/>
+      <node name="multifidus_c7c3_r_via_c6" position="-0.0101418 0.0200652 0" source="crossing node: where the straight path from C7/cl_c6_r to C3/isl_c4 crosses the centre-of-mass level of C6; docs/models.md#multifidus"/>
+      <node name="multifidus_t1c4_r_via_c6" position="-0.0165012 0.0130897 0" source="crossing node: where the straight path from T1/cl_c7_r to C4/isl_c5 crosses the centre-of-mass level of C6; docs/models.md#multifidus"/>
+      <node name="multifidus_c7c5_l_via_c6" position="-0.0142191 -0.0138941 0" source="crossing node: where the straight path from C7/cl_c6_l to C5/isl_c6 crosses the centre-of-mass level of C6; docs/models.md#multifidus"/>
+      <node name="multifidus_c7c3_l_via_c6" position="-0.0101418 -0.0200652 0" source="crossing node: where the straight path from C7/cl_c6_l to C3/isl_c4 crosses the centre-of-mass level of C6; docs/models.md#multifidus"/>
+      <node name="multifidus_t1c4_l_via_c6" position="-0.0165012 -0.0130897 0" source="crossing node: where the straight path from T1/cl_c7_l to C4/isl_c5 crosses the centre-of-mass level of C6; docs/models.md#multifidus"/>
     </body>
     <body name="C7" mass="0.19017793373708453" inertia="0.000147879 0.000122918 0.000262683" position="-0.05454 0 -0.374055" source="mass: de Leva 1996 (J Biomech 29:1223) head+neck 6.94 % of a 78 kg male less the head, in the proportions of HYOID's cerv7 segment (x 0.3256); centre of mass: HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); inertia of an elliptic neck slice (semi-axes 50 x 55 mm, 16 mm thick) of that mass, docs/models.md#bodies">
-      <node name="disc_t1" position="0.00779414 0 0.0106351"/>
-      <node name="disc_c6" position="0.0129831 0 -0.00308026"/>
-      <node name="all_t1" position="0.0160017 0 0.0114322"/>
-      <node name="pll_t1" position="0.000927244 0 0.00606944"/>
-      <node name="lf_t1" position="-0.0120116 0 0.000670379"/>
-      <node name="isl_t1" position="-0.0210979 0 -0.00362352"/>
-      <node name="facet_t1_r1" position="-0.00726337 0.0275622 0.00654076"/>
-      <node name="facet_t1_r2" position="-0.0130414 0.0181463 0.00871002"/>
-      <node name="facet_t1_r3" position="-0.00289485 0.0175356 0.00387007"/>
-      <node name="cl_t1_r" position="-0.00412821 0.0238644 0.00465402"/>
-      <node name="facet_t1_l1" position="-0.00726337 -0.0275622 0.00654076"/>
-      <node name="facet_t1_l2" position="-0.0130414 -0.0181463 0.00871002"/>
-      <node name="facet_t1_l3" position="-0.00289485 -0.0175356 0.00387007"/>
-      <node name="cl_t1_l" position="-0.00412821 -0.0238644 0.00465402"/>
-      <node name="all_c6" position="0.0203841 0 0.000556469"/>
-      <node name="pll_c6" position="0.00474145 0 -0.00280633"/>
-      <node name="lf_c6" position="-0.00910348 0 -0.00501552"/>
-      <node name="isl_c6" position="-0.0190903 0 -0.00613961"/>
-      <node name="facet_c6_r1" position="-0.000721422 0.0274808 -0.00832781"/>
-      <node name="facet_c6_r2" position="-0.00616935 0.018065 -0.00542763"/>
-      <node name="facet_c6_r3" position="0.0032639 0.0174542 -0.0115424"/>
-      <node name="cl_c6_r" position="-0.00456052 0.024217 -0.00626008"/>
-      <node name="facet_c6_l1" position="-0.000721422 -0.0274808 -0.00832781"/>
-      <node name="facet_c6_l2" position="-0.00616935 -0.018065 -0.00542763"/>
-      <node name="facet_c6_l3" position="0.0032639 -0.0174542 -0.0115424"/>
-      <node name="cl_c6_l" position="-0.00456052 -0.024217 -0.00626008"/>
-      <node name="omo_hyoid_r1_via_c7" position="0.0355786 0.0361925 0"/>
-      <node name="omo_hyoid_l1_via_c7" position="0.0355786 -0.0361925 0"/>
-      <node name="sternothyroid_r1_via_c7" position="0.0514907 0.013729 0"/>
-      <node name="sternothyroid_l1_via_c7" position="0.0514907 -0.013729 0"/>
-      <node name="sterno_hyoid_r1_via_c7" position="0.059635 0.0115195 0"/>
-      <node name="sterno_hyoid_l1_via_c7" position="0.059635 -0.0115195 0"/>
-      <node name="cleid_mast_r1_via_c7" position="0.0438157 0.0580791 0"/>
-      <node name="cleid_mast_l1_via_c7" position="0.0438157 -0.0580791 0"/>
-      <node name="cleid_occ_r1_via_c7" position="0.0385887 0.0583286 0"/>
-      <node name="cleid_occ_l1_via_c7" position="0.0385887 -0.0583286 0"/>
-      <node name="levator_scap_r1_via_c7" position="-0.0491514 0.0679649 0"/>
-      <node name="levator_scap_l1_via_c7" position="-0.0491514 -0.0679649 0"/>
-      <node name="long_col_c1thx_r2" position="0.0234 0.004 0.006"/>
-      <node name="long_col_c1thx_l2" position="0.0234 -0.004 0.006"/>
-      <node name="long_col_c5thx_r6" position="0.01131 0.01979 -0.00021"/>
-      <node name="long_col_c5thx_l6" position="0.01131 -0.01979 -0.00021"/>
-      <node name="longissi_cerv_c4thx_r4_via_c7" position="-0.0262007 0.0278678 0"/>
-      <node name="longissi_cerv_c4thx_l4_via_c7" position="-0.0262007 -0.0278678 0"/>
-      <node name="scalenus_ant_r1_via_c7" position="0.0269079 0.0400325 0"/>
-      <node name="scalenus_ant_l1_via_c7" position="0.0269079 -0.0400325 0"/>
-      <node name="scalenus_med_r1_via_c7" position="0.0159541 0.0502389 0"/>
-      <node name="scalenus_med_l1_via_c7" position="0.0159541 -0.0502389 0"/>
-      <node name="scalenus_post_r1_via_c7" position="0.0102782 0.0579244 0"/>
-      <node name="scalenus_post_l1_via_c7" position="0.0102782 -0.0579244 0"/>
-      <node name="semi_cerv_c3thx_r1_via_c7" position="-0.0320846 0.0191748 0"/>
-      <node name="semi_cerv_c3thx_l1_via_c7" position="-0.0320846 -0.0191748 0"/>
-      <node name="splen_cap_sklthx_r1_via_c7" position="-0.0423772 0.0144452 0"/>
-      <node name="splen_cap_sklthx_l1_via_c7" position="-0.0423772 -0.0144452 0"/>
-      <node name="splen_cerv_c3thx_r1_via_c7" position="-0.0250498 0.0160019 0"/>
-      <node name="splen_cerv_c3thx_l1_via_c7" position="-0.0250498 -0.0160019 0"/>
-      <node name="stern_mast_r1_via_c7" position="0.0432309 0.0252449 0"/>
-      <node name="stern_mast_l1_via_c7" position="0.0432309 -0.0252449 0"/>
-      <node name="trap_acr_r2" position="-0.0475 0.00305 -0.0119"/>
-      <node name="trap_acr_l2" position="-0.0475 -0.00305 -0.0119"/>
-      <node name="trap_cl_r1_via_c7" position="0.0171268 0.10205 0"/>
-      <node name="trap_cl_l1_via_c7" position="0.0171268 -0.10205 0"/>
-      <node name="multifidus_t1c6_r_via_c7" position="-0.0127275 0.0158426 0"/>
-      <node name="multifidus_t1c4_r_via_c7" position="-0.0112849 0.0200443 0"/>
-      <node name="multifidus_t1c6_l_via_c7" position="-0.0127275 -0.0158426 0"/>
-      <node name="multifidus_t1c4_l_via_c7" position="-0.0112849 -0.0200443 0"/>
+      <node name="disc_t1" position="0.00779414 0 0.0106351" source="endplate centre of disc C7-T1: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="disc_c6" position="0.0129831 0 -0.00308026" source="endplate centre of disc C6-C7: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="all_t1" position="0.0160017 0 0.0114322" source="attachment of the ALL C7-T1: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_t1" position="0.000927244 0 0.00606944" source="attachment of the PLL C7-T1: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_t1" position="-0.0120116 0 0.000670379" source="attachment of the LF C7-T1: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_t1" position="-0.0210979 0 -0.00362352" source="attachment of the ISL C7-T1: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_t1_r1" position="-0.00726337 0.0275622 0.00654076" source="corner of facet C7-T1 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_t1_r2" position="-0.0130414 0.0181463 0.00871002" source="corner of facet C7-T1 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_t1_r3" position="-0.00289485 0.0175356 0.00387007" source="corner of facet C7-T1 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_t1_r" position="-0.00412821 0.0238644 0.00465402" source="attachment of the CL C7-T1 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_t1_l1" position="-0.00726337 -0.0275622 0.00654076" source="corner of facet C7-T1 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_t1_l2" position="-0.0130414 -0.0181463 0.00871002" source="corner of facet C7-T1 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_t1_l3" position="-0.00289485 -0.0175356 0.00387007" source="corner of facet C7-T1 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_t1_l" position="-0.00412821 -0.0238644 0.00465402" source="attachment of the CL C7-T1 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="all_c6" position="0.0203841 0 0.000556469" source="attachment of the ALL C6-C7: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c6" position="0.00474145 0 -0.00280633" source="attachment of the PLL C6-C7: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c6" position="-0.00910348 0 -0.00501552" source="attachment of the LF C6-C7: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c6" position="-0.0190903 0 -0.00613961" source="attachment of the ISL C6-C7: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c6_r1" position="-0.000721422 0.0274808 -0.00832781" source="corner of facet C6-C7 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c6_r2" position="-0.00616935 0.018065 -0.00542763" source="corner of facet C6-C7 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c6_r3" position="0.0032639 0.0174542 -0.0115424" source="corner of facet C6-C7 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c6_r" position="-0.00456052 0.024217 -0.00626008" source="attachment of the CL C6-C7 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c6_l1" position="-0.000721422 -0.0274808 -0.00832781" source="corner of facet C6-C7 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c6_l2" position="-0.00616935 -0.018065 -0.00542763" source="corner of facet C6-C7 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c6_l3" position="0.0032639 -0.0174542 -0.0115424" source="corner of facet C6-C7 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c6_l" position="-0.00456052 -0.024217 -0.00626008" source="attachment of the CL C6-C7 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="omo_hyoid_r1_via_c7" position="0.0355786 0.0361925 0" source="crossing node: where the straight path from C3/omo_hyoid_r1 to T1/omo_hyoid_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="omo_hyoid_l1_via_c7" position="0.0355786 -0.0361925 0" source="crossing node: where the straight path from C3/omo_hyoid_l1 to T1/omo_hyoid_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="sternothyroid_r1_via_c7" position="0.0514907 0.013729 0" source="crossing node: where the straight path from C3/sternothyroid_r1 to T1/sternothyroid_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="sternothyroid_l1_via_c7" position="0.0514907 -0.013729 0" source="crossing node: where the straight path from C3/sternothyroid_l1 to T1/sternothyroid_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="sterno_hyoid_r1_via_c7" position="0.059635 0.0115195 0" source="crossing node: where the straight path from C3/sterno_hyoid_r1 to T1/sterno_hyoid_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="sterno_hyoid_l1_via_c7" position="0.059635 -0.0115195 0" source="crossing node: where the straight path from C3/sterno_hyoid_l1 to T1/sterno_hyoid_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="cleid_mast_r1_via_c7" position="0.0438157 0.0580791 0" source="crossing node: where the straight path from T1/cleid_mast_r1 to Head/cleid_mast_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="cleid_mast_l1_via_c7" position="0.0438157 -0.0580791 0" source="crossing node: where the straight path from T1/cleid_mast_l1 to Head/cleid_mast_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="cleid_occ_r1_via_c7" position="0.0385887 0.0583286 0" source="crossing node: where the straight path from T1/cleid_occ_r1 to Head/cleid_occ_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="cleid_occ_l1_via_c7" position="0.0385887 -0.0583286 0" source="crossing node: where the straight path from T1/cleid_occ_l1 to Head/cleid_occ_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="levator_scap_r1_via_c7" position="-0.0491514 0.0679649 0" source="crossing node: where the straight path from T1/levator_scap_r1 to C2/levator_scap_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="levator_scap_l1_via_c7" position="-0.0491514 -0.0679649 0" source="crossing node: where the straight path from T1/levator_scap_l1 to C2/levator_scap_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_r2" position="0.0234 0.004 0.006" source="path point 2 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_l2" position="0.0234 -0.004 0.006" source="path point 2 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_r6" position="0.01131 0.01979 -0.00021" source="path point 6 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_l6" position="0.01131 -0.01979 -0.00021" source="path point 6 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_r4_via_c7" position="-0.0262007 0.0278678 0" source="crossing node: where the straight path from T1/longissi_cerv_c4thx_r4 to C4/longissi_cerv_c4thx_r5 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_l4_via_c7" position="-0.0262007 -0.0278678 0" source="crossing node: where the straight path from T1/longissi_cerv_c4thx_l4 to C4/longissi_cerv_c4thx_l5 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="scalenus_ant_r1_via_c7" position="0.0269079 0.0400325 0" source="crossing node: where the straight path from T1/scalenus_ant_r1 to C4/scalenus_ant_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="scalenus_ant_l1_via_c7" position="0.0269079 -0.0400325 0" source="crossing node: where the straight path from T1/scalenus_ant_l1 to C4/scalenus_ant_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="scalenus_med_r1_via_c7" position="0.0159541 0.0502389 0" source="crossing node: where the straight path from T1/scalenus_med_r1 to C3/scalenus_med_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="scalenus_med_l1_via_c7" position="0.0159541 -0.0502389 0" source="crossing node: where the straight path from T1/scalenus_med_l1 to C3/scalenus_med_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="scalenus_post_r1_via_c7" position="0.0102782 0.0579244 0" source="crossing node: where the straight path from T1/scalenus_post_r1 to C5/scalenus_post_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="scalenus_post_l1_via_c7" position="0.0102782 -0.0579244 0" source="crossing node: where the straight path from T1/scalenus_post_l1 to C5/scalenus_post_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_r1_via_c7" position="-0.0320846 0.0191748 0" source="crossing node: where the straight path from T1/semi_cerv_c3thx_r1 to C3/semi_cerv_c3thx_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_l1_via_c7" position="-0.0320846 -0.0191748 0" source="crossing node: where the straight path from T1/semi_cerv_c3thx_l1 to C3/semi_cerv_c3thx_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_r1_via_c7" position="-0.0423772 0.0144452 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_r1 to Head/splen_cap_sklthx_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_l1_via_c7" position="-0.0423772 -0.0144452 0" source="crossing node: where the straight path from T1/splen_cap_sklthx_l1 to Head/splen_cap_sklthx_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_r1_via_c7" position="-0.0250498 0.0160019 0" source="crossing node: where the straight path from T1/splen_cerv_c3thx_r1 to C3/splen_cerv_c3thx_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_l1_via_c7" position="-0.0250498 -0.0160019 0" source="crossing node: where the straight path from T1/splen_cerv_c3thx_l1 to C3/splen_cerv_c3thx_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="stern_mast_r1_via_c7" position="0.0432309 0.0252449 0" source="crossing node: where the straight path from T1/stern_mast_r1 to Head/stern_mast_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="stern_mast_l1_via_c7" position="0.0432309 -0.0252449 0" source="crossing node: where the straight path from T1/stern_mast_l1 to Head/stern_mast_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="trap_acr_r2" position="-0.0475 0.00305 -0.0119" source="path point 2 of trap_acr in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="trap_acr_l2" position="-0.0475 -0.00305 -0.0119" source="path point 2 of trap_acr in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="trap_cl_r1_via_c7" position="0.0171268 0.10205 0" source="crossing node: where the straight path from T1/trap_cl_r1 to Head/trap_cl_r2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="trap_cl_l1_via_c7" position="0.0171268 -0.10205 0" source="crossing node: where the straight path from T1/trap_cl_l1 to Head/trap_cl_l2 crosses the centre-of-mass level of C7; docs/models.md#muscles"/>
+      <node name="multifidus_t1c6_r_via_c7" position="-0.0127275 0.0158426 0" source="crossing node: where the straight path from T1/cl_c7_r to C6/isl_c7 crosses the centre-of-mass level of C7; docs/models.md#multifidus"/>
+      <node name="multifidus_t1c4_r_via_c7" position="-0.0112849 0.0200443 0" source="crossing node: where the straight path from T1/cl_c7_r to C4/isl_c5 crosses the centre-of-mass level of C7; docs/models.md#multifidus"/>
+      <node name="multifidus_t1c6_l_via_c7" position="-0.0127275 -0.0158426 0" source="crossing node: where the straight path from T1/cl_c7_l to C6/isl_c7 crosses the centre-of-mass level of C7; docs/models.md#multifidus"/>
+      <node name="multifidus_t1c4_l_via_c7" position="-0.0112849 -0.0200443 0" source="crossing node: where the straight path from T1/cl_c7_l to C4/isl_c5 crosses the centre-of-mass level of C7; docs/models.md#multifidus"/>
     </body>
     <body name="T1" mass="0.86" inertia="0.00217867 0.00108217 0.0032035" position="-0.060956 0 -0.35602" source="Pearsall et al. 1996 Ann Biomed Eng 24:198 (T1 slice 1.1 % of body mass, 78 kg); position and inertia: docs/models.md#bodies">
-      <node name="disc_c7" position="0.0127019 0 -0.00316015"/>
-      <node name="all_c7" position="0.0195688 0 0.00140556"/>
-      <node name="pll_c7" position="0.00449426 0 -0.00395723"/>
-      <node name="lf_c7" position="-0.00894731 0 -0.00794306"/>
-      <node name="isl_c7" position="-0.018704 0 -0.0103526"/>
-      <node name="facet_c7_r1" position="-0.000206512 0.0274808 -0.0101405"/>
-      <node name="facet_c7_r2" position="-0.00598452 0.018065 -0.00797122"/>
-      <node name="facet_c7_r3" position="0.00416201 0.0174542 -0.0128112"/>
-      <node name="cl_c7_r" position="-0.00428132 0.024217 -0.00858802"/>
-      <node name="facet_c7_l1" position="-0.000206512 -0.0274808 -0.0101405"/>
-      <node name="facet_c7_l2" position="-0.00598452 -0.018065 -0.00797122"/>
-      <node name="facet_c7_l3" position="0.00416201 -0.0174542 -0.0128112"/>
-      <node name="cl_c7_l" position="-0.00428132 -0.024217 -0.00858802"/>
-      <node name="c7_t1_joint" position="0.013456 0 -0.00528"/>
-      <node name="omo_hyoid_r2" position="0.039923 0.03774 -0.01481"/>
-      <node name="omo_hyoid_l2" position="0.039923 -0.03774 -0.01481"/>
-      <node name="sternothyroid_r2" position="0.046313 0.0153 0.05027"/>
-      <node name="sternothyroid_l2" position="0.046313 -0.0153 0.05027"/>
-      <node name="sterno_hyoid_r2" position="0.046923 0.01984 0.0435"/>
-      <node name="sterno_hyoid_l2" position="0.046923 -0.01984 0.0435"/>
-      <node name="cleid_mast_r1" position="0.0578971 0.0563174 0.0153"/>
-      <node name="cleid_mast_l1" position="0.0578971 -0.0563174 0.0153"/>
-      <node name="cleid_occ_r1" position="0.0578971 0.0563174 0.0153"/>
-      <node name="cleid_occ_l1" position="0.0578971 -0.0563174 0.0153"/>
-      <node name="iliocost_cerv_c5rib_r1" position="-0.042534 0.0533 0.02805"/>
-      <node name="iliocost_cerv_c5rib_r2" position="-0.022784 0.04035 -0.02036"/>
-      <node name="iliocost_cerv_c5rib_l1" position="-0.042534 -0.0533 0.02805"/>
-      <node name="iliocost_cerv_c5rib_l2" position="-0.022784 -0.04035 -0.02036"/>
-      <node name="levator_scap_r1" position="-0.0496592 0.0742694 -0.0065257"/>
-      <node name="levator_scap_l1" position="-0.0496592 -0.0742694 -0.0065257"/>
-      <node name="long_col_c1thx_r1" position="0.012076 0.0037 0.05268"/>
-      <node name="long_col_c1thx_l1" position="0.012076 -0.0037 0.05268"/>
-      <node name="long_col_c5thx_r1" position="0.011146 0.0068 0.05306"/>
-      <node name="long_col_c5thx_r2" position="0.012706 0.01022 0.03575"/>
-      <node name="long_col_c5thx_r3" position="0.015296 0.01337 0.02139"/>
-      <node name="long_col_c5thx_r4" position="0.016296 0.01508 0.01242"/>
-      <node name="long_col_c5thx_r5" position="0.018566 0.01778 -0.00181"/>
-      <node name="long_col_c5thx_l1" position="0.011146 -0.0068 0.05306"/>
-      <node name="long_col_c5thx_l2" position="0.012706 -0.01022 0.03575"/>
-      <node name="long_col_c5thx_l3" position="0.015296 -0.01337 0.02139"/>
-      <node name="long_col_c5thx_l4" position="0.016296 -0.01508 0.01242"/>
-      <node name="long_col_c5thx_l5" position="0.018566 -0.01778 -0.00181"/>
-      <node name="longissi_cerv_c4thx_r1" position="-0.048984 0.03215 0.08016"/>
-      <node name="longissi_cerv_c4thx_r2" position="-0.048224 0.03041 0.05364"/>
-      <node name="longissi_cerv_c4thx_r3" position="-0.038824 0.02919 0.0291"/>
-      <node name="longissi_cerv_c4thx_r4" position="-0.020344 0.0279 -0.01698"/>
-      <node name="longissi_cerv_c4thx_l1" position="-0.048984 -0.03215 0.08016"/>
-      <node name="longissi_cerv_c4thx_l2" position="-0.048224 -0.03041 0.05364"/>
-      <node name="longissi_cerv_c4thx_l3" position="-0.038824 -0.02919 0.0291"/>
-      <node name="longissi_cerv_c4thx_l4" position="-0.020344 -0.0279 -0.01698"/>
-      <node name="scalenus_ant_r1" position="0.039566 0.0529 0.02356"/>
-      <node name="scalenus_ant_l1" position="0.039566 -0.0529 0.02356"/>
-      <node name="scalenus_med_r1" position="0.026976 0.0627 0.01269"/>
-      <node name="scalenus_med_l1" position="0.026976 -0.0627 0.01269"/>
-      <node name="scalenus_post_r1" position="0.024576 0.1062 0.04332"/>
-      <node name="scalenus_post_l1" position="0.024576 -0.1062 0.04332"/>
-      <node name="semi_cap_sklthx_r1" position="-0.024434 0.0347 -0.0213"/>
-      <node name="semi_cap_sklthx_l1" position="-0.024434 -0.0347 -0.0213"/>
-      <node name="semi_cerv_c3thx_r1" position="-0.028004 0.02607 0.00605"/>
-      <node name="semi_cerv_c3thx_l1" position="-0.028004 -0.02607 0.00605"/>
-      <node name="splen_cap_sklthx_r1" position="-0.042884 0.003 0.017"/>
-      <node name="splen_cap_sklthx_l1" position="-0.042884 -0.003 0.017"/>
-      <node name="splen_cerv_c3thx_r1" position="-0.067524 0.0041 0.0938"/>
-      <node name="splen_cerv_c3thx_l1" position="-0.067524 -0.0041 0.0938"/>
-      <node name="stern_mast_r1" position="0.060256 0.0096 0.02912"/>
-      <node name="stern_mast_l1" position="0.060256 -0.0096 0.02912"/>
-      <node name="trap_acr_r1" position="0.00258188 0.168716 -0.00395697"/>
-      <node name="trap_acr_l1" position="0.00258188 -0.168716 -0.00395697"/>
-      <node name="trap_cl_r1" position="0.0321362 0.112146 -0.00248"/>
-      <node name="trap_cl_l1" position="0.0321362 -0.112146 -0.00248"/>
+      <node name="disc_c7" position="0.0127019 0 -0.00316015" source="endplate centre of disc C7-T1: the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) less and plus half the disc height along the disc axis; docs/models.md#geometry"/>
+      <node name="all_c7" position="0.0195688 0 0.00140556" source="attachment of the ALL C7-T1: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="pll_c7" position="0.00449426 0 -0.00395723" source="attachment of the PLL C7-T1: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="lf_c7" position="-0.00894731 0 -0.00794306" source="attachment of the LF C7-T1: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="isl_c7" position="-0.018704 0 -0.0103526" source="attachment of the ISL C7-T1: offsets in the level's frame from the joint centre of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT); docs/models.md#geometry"/>
+      <node name="facet_c7_r1" position="-0.000206512 0.0274808 -0.0101405" source="corner of facet C7-T1 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c7_r2" position="-0.00598452 0.018065 -0.00797122" source="corner of facet C7-T1 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c7_r3" position="0.00416201 0.0174542 -0.0128112" source="corner of facet C7-T1 R: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c7_r" position="-0.00428132 0.024217 -0.00858802" source="attachment of the CL C7-T1 R: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="facet_c7_l1" position="-0.000206512 -0.0274808 -0.0101405" source="corner of facet C7-T1 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c7_l2" position="-0.00598452 -0.018065 -0.00797122" source="corner of facet C7-T1 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="facet_c7_l3" position="0.00416201 -0.0174542 -0.0128112" source="corner of facet C7-T1 L: the level's measured facet orientation, its place behind the body and its size; docs/models.md#geometry"/>
+      <node name="cl_c7_l" position="-0.00428132 -0.024217 -0.00858802" source="attachment of the CL C7-T1 L: across the facet joint, 3 mm lateral to it; docs/models.md#geometry"/>
+      <node name="c7_t1_joint" position="0.013456 0 -0.00528" source="the C7-T1 joint centre auxt1jnt of HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (the lower-neck load cell's point)"/>
+      <node name="omo_hyoid_r2" position="0.039923 0.03774 -0.01481" source="path point 2 of Omo_hyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="omo_hyoid_l2" position="0.039923 -0.03774 -0.01481" source="path point 2 of Omo_hyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="sternothyroid_r2" position="0.046313 0.0153 0.05027" source="path point 2 of SternoThyroid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="sternothyroid_l2" position="0.046313 -0.0153 0.05027" source="path point 2 of SternoThyroid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="sterno_hyoid_r2" position="0.046923 0.01984 0.0435" source="path point 2 of Sterno_hyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="sterno_hyoid_l2" position="0.046923 -0.01984 0.0435" source="path point 2 of Sterno_hyoid in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="cleid_mast_r1" position="0.0578971 0.0563174 0.0153" source="path point 1 of cleid_mast in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="cleid_mast_l1" position="0.0578971 -0.0563174 0.0153" source="path point 1 of cleid_mast in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="cleid_occ_r1" position="0.0578971 0.0563174 0.0153" source="path point 1 of cleid_occ in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="cleid_occ_l1" position="0.0578971 -0.0563174 0.0153" source="path point 1 of cleid_occ in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="iliocost_cerv_c5rib_r1" position="-0.042534 0.0533 0.02805" source="path point 1 of iliocost_cerv_c5rib in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="iliocost_cerv_c5rib_r2" position="-0.022784 0.04035 -0.02036" source="path point 2 of iliocost_cerv_c5rib in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="iliocost_cerv_c5rib_l1" position="-0.042534 -0.0533 0.02805" source="path point 1 of iliocost_cerv_c5rib in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="iliocost_cerv_c5rib_l2" position="-0.022784 -0.04035 -0.02036" source="path point 2 of iliocost_cerv_c5rib in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="levator_scap_r1" position="-0.0496592 0.0742694 -0.0065257" source="path point 1 of levator_scap in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="levator_scap_l1" position="-0.0496592 -0.0742694 -0.0065257" source="path point 1 of levator_scap in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_r1" position="0.012076 0.0037 0.05268" source="path point 1 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c1thx_l1" position="0.012076 -0.0037 0.05268" source="path point 1 of long_col_c1thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_r1" position="0.011146 0.0068 0.05306" source="path point 1 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_r2" position="0.012706 0.01022 0.03575" source="path point 2 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_r3" position="0.015296 0.01337 0.02139" source="path point 3 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_r4" position="0.016296 0.01508 0.01242" source="path point 4 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_r5" position="0.018566 0.01778 -0.00181" source="path point 5 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_l1" position="0.011146 -0.0068 0.05306" source="path point 1 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_l2" position="0.012706 -0.01022 0.03575" source="path point 2 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_l3" position="0.015296 -0.01337 0.02139" source="path point 3 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_l4" position="0.016296 -0.01508 0.01242" source="path point 4 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="long_col_c5thx_l5" position="0.018566 -0.01778 -0.00181" source="path point 5 of long_col_c5thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_r1" position="-0.048984 0.03215 0.08016" source="path point 1 of longissi_cerv_c4thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_r2" position="-0.048224 0.03041 0.05364" source="path point 2 of longissi_cerv_c4thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_r3" position="-0.038824 0.02919 0.0291" source="path point 3 of longissi_cerv_c4thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_r4" position="-0.020344 0.0279 -0.01698" source="path point 4 of longissi_cerv_c4thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_l1" position="-0.048984 -0.03215 0.08016" source="path point 1 of longissi_cerv_c4thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_l2" position="-0.048224 -0.03041 0.05364" source="path point 2 of longissi_cerv_c4thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_l3" position="-0.038824 -0.02919 0.0291" source="path point 3 of longissi_cerv_c4thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="longissi_cerv_c4thx_l4" position="-0.020344 -0.0279 -0.01698" source="path point 4 of longissi_cerv_c4thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_ant_r1" position="0.039566 0.0529 0.02356" source="path point 1 of scalenus_ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_ant_l1" position="0.039566 -0.0529 0.02356" source="path point 1 of scalenus_ant in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_med_r1" position="0.026976 0.0627 0.01269" source="path point 1 of scalenus_med in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_med_l1" position="0.026976 -0.0627 0.01269" source="path point 1 of scalenus_med in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_post_r1" position="0.024576 0.1062 0.04332" source="path point 1 of scalenus_post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="scalenus_post_l1" position="0.024576 -0.1062 0.04332" source="path point 1 of scalenus_post in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_r1" position="-0.024434 0.0347 -0.0213" source="path point 1 of semi_cap_sklthx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cap_sklthx_l1" position="-0.024434 -0.0347 -0.0213" source="path point 1 of semi_cap_sklthx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_r1" position="-0.028004 0.02607 0.00605" source="path point 1 of semi_cerv_c3thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="semi_cerv_c3thx_l1" position="-0.028004 -0.02607 0.00605" source="path point 1 of semi_cerv_c3thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_r1" position="-0.042884 0.003 0.017" source="path point 1 of splen_cap_sklthx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cap_sklthx_l1" position="-0.042884 -0.003 0.017" source="path point 1 of splen_cap_sklthx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_r1" position="-0.067524 0.0041 0.0938" source="path point 1 of splen_cerv_c3thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="splen_cerv_c3thx_l1" position="-0.067524 -0.0041 0.0938" source="path point 1 of splen_cerv_c3thx in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stern_mast_r1" position="0.060256 0.0096 0.02912" source="path point 1 of stern_mast in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="stern_mast_l1" position="0.060256 -0.0096 0.02912" source="path point 1 of stern_mast in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="trap_acr_r1" position="0.00258188 0.168716 -0.00395697" source="path point 1 of trap_acr in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="trap_acr_l1" position="0.00258188 -0.168716 -0.00395697" source="path point 1 of trap_acr in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="trap_cl_r1" position="0.0321362 0.112146 -0.00248" source="path point 1 of trap_cl in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
+      <node name="trap_cl_l1" position="0.0321362 -0.112146 -0.00248" source="path point 1 of trap_cl in HYOID 1.2 (Mortensen et al. 2018, PLOS ONE 13:e0199912; MIT) (models/sources/hyoid/derived_muscle_paths.csv), the mean of the right side's point and the mirrored left one; docs/models.md#muscles"/>
     </body>
     <disc name="disc C7-T1" lower="T1/disc_c7" upper="C7/disc_t1" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" preload_factor="7.95" preload_saturation="654" bending="7 6.299" torsion="45.04" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m; C6-C7's targets); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression; bending, shear and torsion stiffen under compressive preload, 4.6 times at 200 N and 6.9 times at 400 N (isolated porcine lumbar discs, mean of the stiffness matrix's diagonal terms: Gardner-Morse and Stokes 2003, J Orthop Res 21:547), through g = 1 + 6.95 u (2 - u), u = min(P / 654 N, 1): docs/models.md#disc-preload"/>
     <disc name="disc C6-C7" lower="C7/disc_c6" upper="C6/disc_c7" axial="5e5" axial_compression="1.4e6" axial_compression_blend="5e-4" preload_factor="7.95" preload_saturation="654" bending="7 5.872" torsion="34.39" shear="100 100" rotation_cubic="0 0 0" damping="0.1 0.1" source="calibrated: docs/models.md#discs (virtual segment tests against Panjabi et al. 2001 at 1.5 N m); compression side 1.4e6 N/m beyond a 0.5 mm toe: intact lumbar motion segments, 1.4 +- 0.48 kN/mm (PMC4844119 Table 3), cervical and lumbar compression stiffnesses being similar (Moroney et al. 1988, J Biomech 21:769); the toe is a modelling choice: docs/models.md#disc-compression; bending, shear and torsion stiffen under compressive preload, 4.6 times at 200 N and 6.9 times at 400 N (isolated porcine lumbar discs, mean of the stiffness matrix's diagonal terms: Gardner-Morse and Stokes 2003, J Orthop Res 21:547), through g = 1 + 6.95 u (2 - u), u = min(P / 654 N, 1): docs/models.md#disc-preload"/>

@@ -154,6 +154,7 @@ class Model:
         self.bodies = {}      # name -> dict(mass, inertia, com, source)
         self.order = []
         self.nodes = {}       # body -> list of (name, global position, source)
+        self.node_source = None  # the source of the nodes made without one of their own
         self.pos = {}         # "Body/node" -> global position
         self.elements = []    # xml lines of the base model
         self.counts = {}
@@ -169,6 +170,9 @@ class Model:
                 if norm(sub(p, p_global)) > 1e-9:
                     raise SystemExit("node %s/%s defined twice at different places" % (body, name))
                 return "%s/%s" % (body, name)
+        source = source or self.node_source
+        if not source:
+            raise SystemExit("node %s/%s has no source" % (body, name))
         self.nodes[body].append((name, p_global, source))
         self.pos["%s/%s" % (body, name)] = p_global
         return "%s/%s" % (body, name)
@@ -252,8 +256,10 @@ def build(lig, upper_lig, calib, slack):
 
     # Discs -------------------------------------------------------------------------------------
     def disc(name, lower, upper, centre, t, half, constants, source):
-        lo = M.node(lower, "disc_" + upper.lower() + name_suffix(centre), add(centre, mul(-half, t)))
-        up = M.node(upper, "disc_" + lower.lower() + name_suffix(centre), add(centre, mul(half, t)))
+        where = ("endplate centre of %s: the joint centre of %s less and plus half the disc height along the "
+                 "disc axis; %s#geometry" % (name, HYOID, DOC))
+        lo = M.node(lower, "disc_" + upper.lower() + name_suffix(centre), add(centre, mul(-half, t)), where)
+        up = M.node(upper, "disc_" + lower.lower() + name_suffix(centre), add(centre, mul(half, t)), where)
         M.add("disc", '    <disc name="%s" lower="%s" upper="%s" %s source="%s"/>' % (name, lo, up, constants, source))
 
     def name_suffix(p):
@@ -302,8 +308,10 @@ def build(lig, upper_lig, calib, slack):
         for kind, ap, half in (("ALL", D / 2, h / 2 + g["ll_overlap"]), ("PLL", -D / 2, h / 2 + g["ll_overlap"]),
                                ("LF", -(D / 2 + g["canal_depth"]), g["lf_half_span"]),
                                ("ISL", -(D / 2 + g["canal_depth"] + g["isl_offset"]), g["isl_half_span"])):
-            a = M.node(lower, "%s_%s" % (kind.lower(), U), add(J, mul(ap, e), mul(-half, t)))
-            b = M.node(upper, "%s_%s" % (kind.lower(), L), add(J, mul(ap, e), mul(half, t)))
+            where = ("attachment of the %s %s: offsets in the level's frame from the joint centre of %s; %s#geometry" %
+                     (kind, level, HYOID, DOC))
+            a = M.node(lower, "%s_%s" % (kind.lower(), U), add(J, mul(ap, e), mul(-half, t)), where)
+            b = M.node(upper, "%s_%s" % (kind.lower(), L), add(J, mul(ap, e), mul(half, t)), where)
             p, s = ligament_params(kind, level)
             spring("%s %s" % (kind, level), a, b, p, s + "; " + geo, group=(kind, level))
         beta, alpha = (math.radians(a) for a in FACET_ORIENTATION[lower])
@@ -315,11 +323,13 @@ def build(lig, upper_lig, calib, slack):
             w = cross(s_, n) if side > 0 else cross(n, s_)  # in the plane, across the slope, towards the side
             c = add(J, mul(-(D / 2 + g["facet_behind_wall"]), e), mul(side * g["facet_lateral"], y))
             lower_nodes, upper_nodes = [], []
+            where = ("corner of facet %s %s: the level's measured facet orientation, its place behind the body and "
+                     "its size; %s#geometry" % (level, tag.upper(), DOC))
             for k, th in enumerate((90.0, 210.0, 330.0)):
                 th = math.radians(th)
                 p = add(c, mul(g["facet_radius"] * math.cos(th), s_), mul(g["facet_radius"] * math.sin(th), w))
-                lower_nodes.append(M.node(lower, "facet_%s_%s%d" % (U, tag, k + 1), p))
-                upper_nodes.append(M.node(upper, "facet_%s_%s%d" % (L, tag, k + 1), add(p, mul(g["facet_gap"], n))))
+                lower_nodes.append(M.node(lower, "facet_%s_%s%d" % (U, tag, k + 1), p, where))
+                upper_nodes.append(M.node(upper, "facet_%s_%s%d" % (L, tag, k + 1), add(p, mul(g["facet_gap"], n)), where))
             if side < 0:  # keep the triangles' winding the same seen from the joint
                 lower_nodes.reverse(), upper_nodes.reverse()
             cal = calib[level]
@@ -331,12 +341,15 @@ def build(lig, upper_lig, calib, slack):
                   (level, tag.upper(), " ".join(lower_nodes), " ".join(upper_nodes), cal["facet_bulk"],
                    max(g["facet_instantaneous_modulus"], cal["facet_bulk"]), g["facet_relaxation_time"], cal["source"], geo))
             out = mul(side * 0.003, y)
-            a = M.node(lower, "cl_%s_%s" % (U, tag), add(c, mul(-g["cl_half_span"], s_), out))
-            b = M.node(upper, "cl_%s_%s" % (L, tag), add(c, mul(g["facet_gap"], n), mul(g["cl_half_span"], s_), out))
+            where = "attachment of the CL %s %s: across the facet joint, 3 mm lateral to it; %s#geometry" % (level, tag.upper(), DOC)
+            a = M.node(lower, "cl_%s_%s" % (U, tag), add(c, mul(-g["cl_half_span"], s_), out), where)
+            b = M.node(upper, "cl_%s_%s" % (L, tag), add(c, mul(g["facet_gap"], n), mul(g["cl_half_span"], s_), out), where)
             p, src = ligament_params("CL", level)
             spring("CL %s %s" % (level, tag.upper()), a, b, p, src + "; " + geo, group=("CL", level))
 
     # Upper cervical: C0-C1-C2 --------------------------------------------------------------------
+    M.node_source = ("upper-cervical landmark, placed by offsets in the frames of the atlanto-occipital and "
+                     "atlanto-axial joints of %s; %s#upper-cervical" % (HYOID, DOC))
     J2, (t2, e2) = joints["aux2jnt"], frames["aux2jnt"]
     J1, (t1, e1) = joints["aux1jnt"], frames["aux1jnt"]
     J3 = joints["aux3jnt"]
@@ -421,10 +434,13 @@ def build(lig, upper_lig, calib, slack):
     # Upper neck: what the neck transmits to the head, about HYOID's atlanto-occipital joint centre
     # (the occipital condyles), in the head frame: SAE J211's upper-neck load cell. Lower neck: what
     # T1 transmits to everything above it, about the C7-T1 joint centre, in T1's frame.
-    oc = M.node("Head", "occipital_condyles", joints["aux1jnt"])
+    oc = M.node("Head", "occipital_condyles", joints["aux1jnt"],
+                "the atlanto-occipital joint centre aux1jnt of " + HYOID + " (the upper-neck load cell's point)")
     M.add("load_cell", '    <load_cell name="upper_neck" bodies="Head" at="%s" source="%s: atlanto-occipital joint '
           'centre; frame: the head\'s (SAE J211 axes in the upright posture)"/>' % (oc, HYOID))
-    c7t1 = M.node("T1", "c7_t1_joint", joints["auxt1jnt"])
+    c7t1 = M.node("T1", "c7_t1_joint", joints["auxt1jnt"],
+                  "the C7-T1 joint centre auxt1jnt of " + HYOID + " (the lower-neck load cell's point)")
+    M.node_source = None
     M.add("load_cell", '    <load_cell name="lower_neck" bodies="Head C1 C2 C3 C4 C5 C6 C7" at="%s" source="%s: C7-T1 '
           'joint centre; frame: T1\'s (SAE J211 axes in the upright posture)"/>' % (c7t1, HYOID))
     # Limits (docs/models.md#limits): a run reports when an intervertebral disc is pressed to half its
@@ -604,7 +620,7 @@ HILL_VELOCITY_GAIN = 0.2
 CHAIN = ["Head", "C1", "C2", "C3", "C4", "C5", "C6", "C7", "T1"]
 
 
-def crossing_nodes(M, stem, a_ref, b_ref):
+def crossing_nodes(M, stem, a_ref, b_ref, anchor="#muscles"):
     """Sliding nodes for the straight segment a-b of a muscle path: one on each vertebra strictly between
     a's body and b's, where the segment crosses the level (the z) of that vertebra's centre of mass. At the
     initial posture they lie on the straight line, so the path, its length and its initial forces are
@@ -620,7 +636,9 @@ def crossing_nodes(M, stem, a_ref, b_ref):
         if (A[2] - z) * (B[2] - z) >= 0:
             continue  # the segment does not reach that vertebra's level
         s = (z - A[2]) / (B[2] - A[2])
-        refs.append(M.node(v, "%s_via_%s" % (stem, v.lower()), tuple(A[k] + s * (B[k] - A[k]) for k in range(3))))
+        where = ("crossing node: where the straight path from %s to %s crosses the centre-of-mass level of %s; %s%s" %
+                 (a_ref, b_ref, v, DOC, anchor))
+        refs.append(M.node(v, "%s_via_%s" % (stem, v.lower()), tuple(A[k] + s * (B[k] - A[k]) for k in range(3)), where))
     return refs
 
 
@@ -655,7 +673,9 @@ def muscles(M):
                                                                                               HYOID_BODY[o["body"]]))
                 q = model_frame(float(o["ground_x"]), float(o["ground_y"]), float(o["ground_z"]))
                 p = ((p[0] + q[0]) / 2, (p[1] - q[1]) / 2, (p[2] + q[2]) / 2)
-            ref = M.node(body, "%s_%s%d" % (base.lower(), side, k + 1), p)
+            where = ("path point %d of %s in %s (models/sources/hyoid/derived_muscle_paths.csv), the mean of the "
+                     "right side's point and the mirrored left one; %s#muscles" % (k + 1, base, HYOID, DOC))
+            ref = M.node(body, "%s_%s%d" % (base.lower(), side, k + 1), p, where)
             if refs:
                 refs += crossing_nodes(M, "%s_%s%d" % (base.lower(), side, k), refs[-1], ref)
             refs.append(ref)
@@ -704,7 +724,7 @@ def multifidus(M):
                 a = "%s/cl_%s_%s" % (o, CHAIN[io - 1].lower(), tag)
                 b = "%s/isl_%s" % (ins, CHAIN[ii + 1].lower())
                 stem = "multifidus_%s%s_%s" % (o.lower(), ins.lower(), tag)
-                refs = [a] + crossing_nodes(M, stem, a, b) + [b]
+                refs = [a] + crossing_nodes(M, stem, a, b, "#multifidus") + [b]
                 mtl = norm(sub(M.pos[b], M.pos[a]))
                 f = min(max((mtl - MULTIFIDUS_MTL[0]) / (MULTIFIDUS_MTL[1] - MULTIFIDUS_MTL[0]), 0.0), 1.0)
                 lopt = MULTIFIDUS_FL[0] + f * (MULTIFIDUS_FL[1] - MULTIFIDUS_FL[0])
@@ -745,8 +765,8 @@ def write_base(M, path):
         d = M.bodies[b]
         lines.append('    <body name="%s" mass="%r" inertia="%s" position="%s" source="%s">' %
                      (b, d["mass"], " ".join("%.6g" % c for c in d["inertia"]), fmt(d["com"]), d["source"]))
-        for n, p, _ in M.nodes[b]:
-            lines.append('      <node name="%s" position="%s"/>' % (n, fmt(sub(p, d["com"]))))
+        for n, p, src in M.nodes[b]:
+            lines.append('      <node name="%s" position="%s" source="%s"/>' % (n, fmt(sub(p, d["com"])), src))
         lines.append("    </body>")
     lines += M.elements
     lines += ["  </model>", "</hsm>", ""]

@@ -82,16 +82,24 @@ TEST(HcsmModel, EveryValueCarriesItsSource)
     for (const char* file : {"hcsm-base.xml", "hcsm.xml", "hcsm-hill.xml"}) {
         tinyxml2::XMLDocument doc;
         ASSERT_EQ(doc.LoadFile((kModels + file).c_str()), tinyxml2::XML_SUCCESS) << file;
-        int checked = 0;
+        int checked = 0, nodes = 0;
         const tinyxml2::XMLElement* model = doc.RootElement()->FirstChildElement("model");
         ASSERT_NE(model, nullptr) << file;
-        for (const auto* e = model->FirstChildElement(); e; e = e->NextSiblingElement()) {
+        // Every element of the model and every element inside one (a body's nodes, a muscle's material).
+        std::vector<const tinyxml2::XMLElement*> todo;
+        for (const auto* e = model->FirstChildElement(); e; e = e->NextSiblingElement()) todo.push_back(e);
+        while (!todo.empty()) {
+            const tinyxml2::XMLElement* e = todo.back();
+            todo.pop_back();
+            for (const auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
             const char* src = e->Attribute("source");
             EXPECT_TRUE(src && std::string(src).size() > 10) << file << ":" << e->GetLineNum() << ": <" << e->Name() << "> "
                                                              << (e->Attribute("name") ? e->Attribute("name") : "");
             ++checked;
+            nodes += std::string(e->Name()) == "node";
         }
         EXPECT_GT(checked, 70) << file;
+        if (std::string(file) == "hcsm-base.xml") EXPECT_GT(nodes, 600);
     }
 }
 
