@@ -122,6 +122,18 @@ RunOutcome runFolder(const std::string& simFile, std::string outDir, const RunOp
         sc.simulation.print_interval = opt.printInterval;
         log.status("Print interval " + hsm::formatNumber(opt.printInterval) + " s (--print-interval).");
     }
+    if (!opt.rows.empty()) {
+        const bool interpolated = opt.rows == "interpolated";
+        if (interpolated && sc.simulation.integrator != hsm::IntegratorKind::RungeKuttaMerson) {
+            const std::string m = std::string("--rows interpolated needs integrator rk-merson, not ") +
+                                  hsm::toString(sc.simulation.integrator) + " (whose rows are exact stops)";
+            err << "hsm: error: " << m << "\n";
+            log.error(m + "; nothing was simulated.");
+            return done(kInputError, m);
+        }
+        sc.simulation.rows = interpolated ? hsm::RowTiming::Interpolated : hsm::RowTiming::Exact;
+        log.status("Rows " + opt.rows + " (--rows).");
+    }
     std::unique_ptr<hsm::Simulation> simPtr;
     try {
         simPtr = std::make_unique<hsm::Simulation>(sc);

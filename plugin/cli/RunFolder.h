@@ -22,6 +22,7 @@ enum RunExit { kOk = 0, kInputError = 1, kRunFailed = 3, kIoError = 4 };
 struct RunOptions {
     std::string initialState;  ///< overrides <simulation initial_state>
     double printInterval = 0;  ///< s; > 0 overrides <simulation print_interval>
+    std::string rows;          ///< "exact" or "interpolated": overrides <simulation rows>; "": the scenario's
     std::string traceFile;     ///< step-by-step print of the first and last bodies
     std::string criteriaMap;   ///< column map for summary.json (default: our channel names)
     int animationFrames = 500; ///< at most this many rows sampled into scene.json

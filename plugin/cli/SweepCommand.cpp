@@ -251,6 +251,7 @@ int sweepCommand(const SweepOptions& opt)
             ro.progress = false;
             ro.criteriaMap = opt.criteriaMap;
             ro.printInterval = opt.printInterval;
+            ro.rows = opt.rows;
             ro.read.overrides = variantOverrides(spec, v);
             ro.settleFirst = spec.settleEach;
             ro.wallTimeLimit = opt.variantTimeLimit;

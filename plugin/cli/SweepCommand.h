@@ -13,6 +13,7 @@ struct SweepOptions {
     std::string shard;         ///< "K/N": only variants with index % N == K - 1 ("" = all)
     std::string criteriaMap;   ///< as `hsm run --criteria-map`
     double printInterval = 0;  ///< as `hsm run --print-interval`
+    std::string rows;          ///< as `hsm run --rows`
     bool retryFailed = false;  ///< run again the variants whose folder says they failed
     double variantTimeLimit = 0;  ///< s of wall clock per variant's run (0: none); past it the variant fails, partial
     bool quiet = false;

@@ -314,6 +314,15 @@ int segmentCommand(const std::string& file, const SegmentOptions& o)
     return completed ? kOk : kRunFailed;
 }
 
+/// A number > 0; kPositive's message spells out the largest double.
+const CLI::Validator kPositive(
+    [](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return end != text.c_str() && *end == '\0' && v > 0 ? std::string() : "must be a positive number, not " + text;
+    },
+    "> 0");
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -322,6 +331,10 @@ int main(int argc, char** argv)
     CLI::App app{"hsm " HSM_VERSION_STRING " - the Head-Spine Model on Simbody: run, check and describe scenarios."};
     app.require_subcommand(1);
     app.set_version_flag("--version", HSM_VERSION_STRING);
+    // A command-line mistake is an input error (exit 1), worded as the others are.
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return "hsm: error: " + std::string(e.what()) + "\nRun with --help for more information.\n";
+    });
 
     std::string simFile, outDir;
     RunOptions runOpt;
@@ -331,7 +344,12 @@ int main(int argc, char** argv)
     run->add_option("--print-interval", runOpt.printInterval,
                     "Interval between output rows, s, instead of the scenario's (criteria filters need a fine one: "
                     "Nij's CFC 600 above 2.5 kHz, HIC's CFC 1000 above 4.2 kHz)")
-        ->check(CLI::PositiveNumber);
+        ->check(kPositive);
+    run->add_option("--rows", runOpt.rows,
+                    "exact: a step ends at every print time; interpolated: rk-merson's rows are interpolated between "
+                    "its own steps (faster when the print interval is shorter than the steps). Instead of the "
+                    "scenario's <simulation rows> (docs/theory.md §15)")
+        ->check(CLI::IsMember({"exact", "interpolated"}));
     run->add_option("--initial-state", runOpt.initialState, "Start from this state file (from hsm settle)")
         ->check(CLI::ExistingFile);
     run->add_option("--trace-steps", runOpt.traceFile,
@@ -342,10 +360,10 @@ int main(int argc, char** argv)
     run->add_option("--template", runOpt.reportTemplate, "The report page template (default: the one built with hsm)");
     run->add_option("--animation-frames", runOpt.animationFrames,
                     "At most this many rows are sampled into scene.json for the animation")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str()->check(kPositive);
     run->add_flag("--visualize", runOpt.visualize, "Show the run in Simbody's Visualizer as it is computed (needs a display)");
     run->add_option("--slow-motion", runOpt.slowMotion, "Visualizer: wall seconds per simulated second")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str()->check(kPositive);
     run->add_flag("-q,--quiet", runOpt.quiet, "Print nothing on success");
 
     std::string reportDir, reportOut, reportTemplate;
@@ -434,11 +452,12 @@ int main(int argc, char** argv)
     sweep->add_option("--shard", sweepOpt.shard, "K/N: run only the variants with index % N == K-1 (cluster array jobs)");
     sweep->add_option("--criteria-map", sweepOpt.criteriaMap, "Column map (JSON) for each variant's summary.json")
         ->check(CLI::ExistingFile);
-    sweep->add_option("--print-interval", sweepOpt.printInterval, "As for hsm run")->check(CLI::PositiveNumber);
+    sweep->add_option("--print-interval", sweepOpt.printInterval, "As for hsm run")->check(kPositive);
+    sweep->add_option("--rows", sweepOpt.rows, "As for hsm run")->check(CLI::IsMember({"exact", "interpolated"}));
     sweep->add_flag("--retry-failed", sweepOpt.retryFailed, "Run again the variants that failed (complete ones are skipped)");
     sweep->add_option("--variant-time-limit", sweepOpt.variantTimeLimit,
                       "SECONDS of wall clock for each variant's run; past it the variant fails, its rows kept as partial (default: none)")
-        ->check(CLI::PositiveNumber);
+        ->check(kPositive);
     sweep->add_flag("-q,--quiet", sweepOpt.quiet, "Print only failures");
 
     std::vector<std::string> mergeDirs;
@@ -449,7 +468,12 @@ int main(int argc, char** argv)
     sweepMerge->add_option("-o,--output", mergeOut, "Folder for the merged summary.csv")->required();
     sweepMerge->add_flag("-q,--quiet", mergeQuiet, "Print nothing on success");
 
-    CLI11_PARSE(app, argc, argv);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);  // prints the help, the version or the message
+        return code == 0 ? kOk : kInputError;
+    }
     try {
         if (*run) return hsm::cli::runFolder(simFile, outDir, runOpt, std::cout, std::cerr).exitCode;
         if (*settle) return settleCommand(settleFile, settleOut, settleQuiet);

@@ -205,3 +205,49 @@ TEST_F(CliRun, PrintIntervalOptionOverridesTheScenarios)
     EXPECT_FALSE(fs::exists(dir / "q" / "results.csv"));
     EXPECT_FALSE(fs::exists(dir / "q" / "summary.json"));
 }
+
+TEST_F(CliRun, RowsOptionOverridesTheScenarios)
+{
+    // spring_pair_drop: 1.2566 s with rows every 0.01 s (126 rows); its steps at accuracy 1e-6 are
+    // longer than that, so interpolated rows let them be.
+    ASSERT_EQ(hsmCli("run " + kScenario + " -q -o " + (dir / "e").string(), dir / "e.txt"), 0) << slurp(dir / "e.txt");
+    ASSERT_EQ(hsmCli("run " + kScenario + " --rows interpolated -q -o " + (dir / "i").string(), dir / "i.txt"), 0)
+        << slurp(dir / "i.txt");
+    const std::string log = slurp(dir / "i" / "log.txt");
+    EXPECT_NE(log.find("Rows interpolated (--rows)."), std::string::npos) << log;
+    const auto steps = [](const std::string& text) {
+        const auto at = text.find("The simulation completed: ");
+        return at == std::string::npos ? -1 : std::stoi(text.substr(at + 26));
+    };
+    const int exactSteps = steps(slurp(dir / "e" / "log.txt")), interpolatedSteps = steps(log);
+    EXPECT_GE(exactSteps, 125);  // at least one per row
+    EXPECT_GT(interpolatedSteps, 0);
+    EXPECT_LT(interpolatedSteps, exactSteps / 2);
+    const auto exact = readCsv(dir / "e" / "results.csv"), interpolated = readCsv(dir / "i" / "results.csv");
+    ASSERT_EQ(exact.size(), 1u + 126u);
+    ASSERT_EQ(interpolated.size(), exact.size());
+    for (size_t r = 1; r < exact.size(); ++r) EXPECT_EQ(interpolated[r][0], exact[r][0]) << "row " << r;  // the same times
+    // Only rk-merson interpolates: refused for another integrator, nothing written but the log.
+    std::string other = slurp(kScenario);
+    other.replace(other.find("<simulation "), 12, "<simulation integrator=\"cpodes-bdf\" ");
+    other.replace(other.find("../../models/"), 13, std::string(HSM_SOURCE_DIR) + "/models/");
+    std::ofstream(dir / "bdf.xml") << other;
+    EXPECT_EQ(hsmCli("run " + (dir / "bdf.xml").string() + " --rows interpolated -o " + (dir / "b").string(), dir / "b.txt"), 1);
+    EXPECT_EQ(slurp(dir / "b.txt"),
+              "hsm: error: --rows interpolated needs integrator rk-merson, not cpodes-bdf (whose rows are exact stops)\n");
+    EXPECT_FALSE(fs::exists(dir / "b" / "results.csv"));
+}
+
+TEST_F(CliRun, CommandLineMistakesAreInputErrors)
+{
+    // Exit 1, as for a mistake in a file, and a message that names the option.
+    EXPECT_EQ(hsmCli("run " + kScenario + " --print-interval -1 -o " + (dir / "n").string(), dir / "n.txt"), 1);
+    EXPECT_EQ(slurp(dir / "n.txt"),
+              "hsm: error: --print-interval: must be a positive number, not -1\nRun with --help for more information.\n");
+    EXPECT_EQ(hsmCli("run " + kScenario + " --rows dense -o " + (dir / "d").string(), dir / "d.txt"), 1);
+    EXPECT_EQ(slurp(dir / "d.txt"), "hsm: error: --rows: dense not in {exact,interpolated}\nRun with --help for more information.\n");
+    EXPECT_EQ(hsmCli("run", dir / "m.txt"), 1);
+    EXPECT_EQ(slurp(dir / "m.txt"), "hsm: error: SIM.xml is required\nRun with --help for more information.\n");
+    EXPECT_FALSE(fs::exists(dir / "n"));
+    EXPECT_FALSE(fs::exists(dir / "d"));
+}
