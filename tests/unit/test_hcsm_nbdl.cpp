@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -284,3 +285,30 @@ TEST(HcsmNbdl, C1StaysOnC2)
 }
 
 }  // namespace
+
+TEST(HcsmNbdl, InterpolatedRowsLeaveTheStepsAsTheyAre)
+{
+    // The scenario interpolates its 599 rows (rows="interpolated"): the integrator takes the same 928
+    // steps as with one row at the end and reaches the same state, bit for bit — no row's
+    // realisation leaks into the steps (a cache, a discrete variable) — while exact rows every
+    // 0.5 ms need two steps per row (docs/theory.md par. 15, "Interpolated rows").
+    hsm::Scenario sc = hsm::loadScenario(kScenario);
+    ASSERT_EQ(sc.simulation.rows, hsm::RowTiming::Interpolated);
+    const auto run = [&](double printInterval, hsm::RowTiming rows) {
+        hsm::Scenario s = sc;
+        s.simulation.print_interval = printInterval;
+        s.simulation.rows = rows;
+        auto sim = std::make_unique<hsm::Simulation>(s);
+        const hsm::RunResult r = sim->run();
+        EXPECT_TRUE(r.completed) << r.failure;
+        return std::make_pair(r, sim->recorder().row(sim->recorder().numRows() - 1));
+    };
+    const auto [dense, denseLast] = run(0.0005, hsm::RowTiming::Interpolated);
+    const auto [one, oneLast] = run(0.299, hsm::RowTiming::Interpolated);
+    const auto [exact, exactLast] = run(0.0005, hsm::RowTiming::Exact);
+    EXPECT_EQ(dense.steps, one.steps);
+    EXPECT_EQ(denseLast, oneLast);
+    EXPECT_EQ(dense.realizations, one.realizations + 598 - 1);  // a realisation a row, but the last (a step's end)
+    EXPECT_GT(exact.steps, 2 * 598);
+    EXPECT_LT(dense.steps, 1000);
+}
