@@ -2,8 +2,8 @@
 
 #include "CriteriaCommand.h"
 #include "ImportCommand.h"
-#include "LiveView.h"
 #include "HeapPages.h"
+#include "LiveView.h"
 #include "Progress.h"
 #include "ReportCommand.h"
 #include "RunFolder.h"
@@ -314,7 +314,7 @@ int segmentCommand(const std::string& file, const SegmentOptions& o)
     return completed ? kOk : kRunFailed;
 }
 
-/// A number > 0; kPositive's message spells out the largest double.
+/// A number > 0 (CLI::PositiveNumber's message spells out the largest double).
 const CLI::Validator kPositive(
     [](std::string& text) {
         char* end = nullptr;

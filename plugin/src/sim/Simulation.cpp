@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -88,13 +89,13 @@ public:
 
 class OwnMerson final : public Stepper {
 public:
-    /// lastStop: with interpolated rows, the time no step goes beyond (the last row's); NaN for exact stops.
-    OwnMerson(const System& sys, const MersonStepperOptions& o, double lastStop) : m_(sys, o), lastStop_(lastStop) {}
+    /// lastStop: with interpolated rows, the time no step goes beyond (the last row's); none for exact stops.
+    OwnMerson(const System& sys, const MersonStepperOptions& o, std::optional<double> lastStop) : m_(sys, o), lastStop_(lastStop) {}
     void initialize(const State& s) override { m_.initialize(s); }
     bool advance(double t, bool oneStep, bool& stepped) override
     {
         stepped = false;
-        if (std::isnan(lastStop_)) {
+        if (!lastStop_) {
             stepped = true;
             if (oneStep) return m_.step(t);
             m_.stepTo(t);
@@ -106,8 +107,8 @@ public:
                 m_.interpolate(t);
                 return true;
             }
-            if (!(m_.time() < lastStop_)) throw std::logic_error("hsm: a row after the last stop");
-            m_.step(lastStop_);
+            if (!(m_.time() < *lastStop_)) throw std::logic_error("hsm: a row after the last stop");
+            m_.step(*lastStop_);
             stepped = true;
             if (oneStep) return false;
         }
@@ -118,7 +119,7 @@ public:
 
 private:
     MersonStepper m_;
-    double lastStop_;
+    std::optional<double> lastStop_;
 };
 
 class SimbodyIntegrator final : public Stepper {
@@ -148,9 +149,9 @@ private:
 
 /// The scenario's integrator. rk-merson is hsm's MersonStepper (Simbody's method with flat
 /// arrays) unless the system has events, which only Simbody's integrators handle. lastRow: the
-/// time of the last row when the rows may be interpolated (a run), NaN when each row is a stop.
+/// time of the last row when the rows may be interpolated (a run); none when each row is a stop.
 std::unique_ptr<Stepper> makeStepper(const SimulationSpec& spec, const MultibodySystem& sys, const State& s,
-                                     bool everyStep, double lastRow = std::numeric_limits<double>::quiet_NaN())
+                                     bool everyStep, std::optional<double> lastRow = std::nullopt)
 {
     if (spec.integrator == IntegratorKind::RungeKuttaMerson && MersonStepper::supports(sys, s)) {
         MersonStepperOptions o;
@@ -158,8 +159,7 @@ std::unique_ptr<Stepper> makeStepper(const SimulationSpec& spec, const Multibody
         if (spec.max_step) o.maxStep = *spec.max_step;
         if (spec.min_step) o.minStep = *spec.min_step;
         if (spec.step_control == StepControl::Simbody) o.control = MersonStepControl::Simbody;
-        const bool interpolate = spec.rows == RowTiming::Interpolated;
-        return std::make_unique<OwnMerson>(sys, o, interpolate ? lastRow : std::numeric_limits<double>::quiet_NaN());
+        return std::make_unique<OwnMerson>(sys, o, spec.rows == RowTiming::Interpolated ? lastRow : std::nullopt);
     }
     std::unique_ptr<Integrator> in;
     switch (spec.integrator) {
